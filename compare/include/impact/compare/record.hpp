@@ -1,0 +1,58 @@
+/// \file record.hpp
+/// \brief One solver's run, read into the same record whatever wrote it, and
+///        the window metrics the tables use.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace impact::compare {
+
+/// \brief Raised when a run's output is missing, truncated or incomplete.
+class ReadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief A particle or cell snapshot of the pressure field.
+struct Snapshot {
+  double t = 0.;
+  std::vector<double> x, y, p;
+  std::vector<double> u, v;     ///< empty where the solver does not write them
+  std::vector<unsigned> type;   ///< 0 = water; boundary kinds otherwise
+};
+
+/// \brief A solver run sampled the suite's way (gauge pressure, SI units).
+struct Record {
+  std::string solver;                       ///< "sph" or "foam"
+  std::string source;                       ///< file or folder read
+  std::vector<double> heights;              ///< probe heights [m]
+  std::vector<double> t;                    ///< sample times [s]
+  std::vector<std::vector<double>> probe;   ///< probe[k][i]: pressure at heights[k], t[i]
+  std::vector<double> p_max, p_max_x, p_max_y, wall_force;
+  std::vector<Snapshot> snapshots;
+  double ct_s = 0.;
+  long steps = 0;
+  std::string settings;                     ///< solver settings in words
+};
+
+/// \brief Read an SPH run file; refuses a missing, unreadable or incomplete one.
+[[nodiscard]] Record read_sph(const std::filesystem::path& file);
+
+/// Linear interpolation of a sampled series at time ts (NaN outside).
+[[nodiscard]] double at(const std::vector<double>& t, const std::vector<double>& f, double ts);
+
+/// \brief Difference of a series from a reference over a window, relative to a scale.
+struct WindowError {
+  double rms_rel = 0.;   ///< sqrt(mean (f - ref)^2) / scale
+  double peak_rel = 0.;  ///< max |f - ref| / scale
+  int samples = 0;
+};
+[[nodiscard]] WindowError window_error(const std::vector<double>& t, const std::vector<double>& f,
+                                       const std::function<double(double)>& ref, double t0,
+                                       double t1, double scale);
+
+}  // namespace impact::compare

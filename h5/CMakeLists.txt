@@ -1,0 +1,6 @@
+add_library(impact_h5 src/h5.cpp)
+add_library(impact::h5 ALIAS impact_h5)
+target_include_directories(impact_h5 PUBLIC include ${HDF5_INCLUDE_DIRS})
+target_compile_features(impact_h5 PUBLIC cxx_std_20)
+target_compile_definitions(impact_h5 PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(impact_h5 PUBLIC ${HDF5_C_LIBRARIES} PRIVATE impact::warnings)

@@ -1,0 +1,5 @@
+add_library(impact_scene src/scene.cpp)
+add_library(impact::scene ALIAS impact_scene)
+target_include_directories(impact_scene PUBLIC include)
+target_compile_features(impact_scene PUBLIC cxx_std_20)
+target_link_libraries(impact_scene PRIVATE tomlplusplus::tomlplusplus impact::warnings)

@@ -1,0 +1,150 @@
+/// \file scene.hpp
+/// \brief The scene file: one TOML file describes one impact, parsed once into
+///        a validated, immutable `Scene` value that every room of the suite uses.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace impact::scene {
+
+/// \brief Raised for any problem with a scene: the message names the file, the
+///        key, the offending value and what would have been allowed.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Wall treatment of the SPH solver.
+enum class Boundary {
+  paper,  ///< fixed particles whose density follows the continuity equation (the paper's)
+  adami,  ///< Adami, Hu & Adams (2012): wall pressure extrapolated from the fluid, free-slip
+};
+
+/// Front-capturing option of the SPH momentum equation.
+enum class Front {
+  none,     ///< the paper's scheme as written
+  riemann,  ///< Zhang, Hu & Adams (2017) low-dissipation Riemann pressure in the momentum equation
+};
+
+[[nodiscard]] const char* to_string(Boundary b) noexcept;
+[[nodiscard]] const char* to_string(Front f) noexcept;
+
+/// [geometry]: the layer of water and the wall.
+struct Geometry {
+  double h0 = 0.5;  ///< still-water depth [m]
+  double v0 = 10.;  ///< impact velocity toward the wall [m/s]
+  double L = 4.;    ///< length of the water layer; the wall face sits at x = L [m]
+};
+
+/// [fluid]: water properties.
+struct Fluid {
+  double rho0 = 1000.;  ///< reference density [kg/m3]
+  double nu = 1e-6;     ///< kinematic viscosity [m2/s]
+  double g = 9.81;      ///< gravity magnitude, acting along -y [m/s2]
+  double c0 = 1400.;    ///< sound speed [m/s]
+  double gamma = 7.;    ///< Tait exponent [-]
+};
+
+/// [physics]: which terms a scene needs; everything else costs nothing.
+struct Physics {
+  bool gravity = false;
+  bool viscosity = false;
+  bool density_diffusion = false;
+  bool lennard_jones = false;
+  bool inflow = false;          ///< upstream supply of (h0, v0); reserved for long-term scenes
+  bool pressure_floor = false;  ///< tension limit; reserved for short-term scenes
+};
+
+/// [sph]: numerics of the Lagrangian solver.
+struct Sph {
+  double d0 = 0.005;       ///< initial particle spacing [m]
+  double h_over_d0 = 1.3;  ///< smoothing length over spacing [-]
+  double xi = 0.1;         ///< Molteni-Colagrossi density diffusion coefficient [-]
+  double cfl = 0.25;       ///< Courant number of eq. (7) [-]
+  double lj_D = 24.525;    ///< Lennard-Jones strength D [m2/s2]; the paper uses 5 g h0
+  int lj_p1 = 12;          ///< Lennard-Jones repulsive exponent
+  int lj_p2 = 6;           ///< Lennard-Jones attractive exponent
+  Boundary boundary = Boundary::adami;
+  Front front = Front::none;
+  double riemann_eta = 3.;  ///< limiter of the Riemann dissipation, beta = min(eta dU / c, 1)
+  int threads = 0;          ///< OpenMP threads, 0 = the runtime's default
+};
+
+/// [run]: how long and what to keep.
+struct Run {
+  double end_time = 1e-3;               ///< simulated time from impact [s]
+  std::vector<double> snapshot_times;  ///< ST of the field snapshots [s]
+};
+
+/// [probes]: wall-pressure sampling, the same for both solvers.
+struct Probes {
+  std::vector<double> heights;  ///< y of each wall probe [m]; the first is "the bed probe"
+  double interval = 1e-5;       ///< sampling interval [s]
+  double x_offset = 0.;         ///< distance of the probes from the wall face into the water [m]
+  double min_kernel_sum = 0.1;  ///< below this Shepard sum (sum W V) a probe reads as empty
+};
+
+/// [foam]: the Eulerian case.
+struct Foam {
+  double cell = 0.01;        ///< square cell size [m]
+  double air_layer = 0.5;    ///< air above the still-water level [m]
+  double dt = 0.;            ///< fixed time step [s]; 0 = 0.3 cell / c0
+  std::string solver = "compressibleInterFoam";
+};
+
+/// \brief A validated scene. Built only through `load` or `parse`.
+struct Scene {
+  std::string name;         ///< file stem, e.g. "impact-c1400"
+  std::string source;       ///< where it was read from (a path, or a label for text)
+  std::string text;         ///< the file's text, stored in every output for provenance
+  std::string title;        ///< free text from the file
+
+  Geometry geometry;
+  Fluid fluid;
+  Physics physics;
+  Sph sph;
+  Run run;
+  Probes probes;
+  Foam foam;
+
+  // Derived values.
+  [[nodiscard]] double h() const noexcept { return sph.h_over_d0 * sph.d0; }
+  /// Joukowsky pressure rho0 c0 v0 [Pa].
+  [[nodiscard]] double p_J() const noexcept { return fluid.rho0 * fluid.c0 * geometry.v0; }
+  /// Acoustic time h0 / c0 [s].
+  [[nodiscard]] double acoustic_time() const noexcept { return geometry.h0 / fluid.c0; }
+  /// Froude number v0 / sqrt(g h0).
+  [[nodiscard]] double froude() const noexcept;
+  /// Fluid lattice columns and rows.
+  [[nodiscard]] int fluid_nx() const noexcept;
+  [[nodiscard]] int fluid_ny() const noexcept;
+  /// Boundary layers needed to fill the kernel support 2h.
+  [[nodiscard]] int boundary_layers() const noexcept;
+  /// Estimate of the initial SPH time step, eq. (7) with |v| = v0, zeta = 0.
+  [[nodiscard]] double sph_dt_estimate() const noexcept;
+  /// Eulerian time step: foam.dt, or 0.3 cell / c0 when unset.
+  [[nodiscard]] double foam_dt() const noexcept;
+};
+
+/// \brief Read and validate a scene file. Throws SceneError.
+[[nodiscard]] Scene load(const std::filesystem::path& path);
+
+/// \brief Validate scene text; `source` names it in error messages. Throws SceneError.
+[[nodiscard]] Scene parse(const std::string& text, const std::string& source,
+                          const std::string& name = "scene");
+
+/// \brief Re-check a Scene built or changed in code (tests, studies). Throws SceneError.
+void validate(const Scene& s);
+
+}  // namespace impact::scene
+
+namespace impact::scene {
+/// \brief Apply "table.key=value" overrides (value in TOML syntax) to scene
+///        text, returning the new text; the stored scene text then shows them.
+///        Throws SceneError naming a malformed override.
+[[nodiscard]] std::string apply_overrides(const std::string& text, const std::string& source,
+                                          const std::vector<std::string>& overrides);
+}  // namespace impact::scene

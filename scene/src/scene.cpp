@@ -1,0 +1,375 @@
+/// \file scene.cpp
+/// \brief Scene parsing and validation (toml++).
+#include "impact/scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace impact::scene {
+
+const char* to_string(Boundary b) noexcept {
+  switch (b) {
+    case Boundary::paper: return "paper";
+    case Boundary::adami: return "adami";
+  }
+  return "?";
+}
+
+const char* to_string(Front f) noexcept {
+  switch (f) {
+    case Front::none: return "none";
+    case Front::riemann: return "riemann";
+  }
+  return "?";
+}
+
+double Scene::froude() const noexcept {
+  return geometry.v0 / std::sqrt(fluid.g * geometry.h0);
+}
+int Scene::fluid_nx() const noexcept {
+  return static_cast<int>(std::lround(geometry.L / sph.d0));
+}
+int Scene::fluid_ny() const noexcept {
+  return static_cast<int>(std::lround(geometry.h0 / sph.d0));
+}
+int Scene::boundary_layers() const noexcept {
+  // Particles of layer k sit at (k + 1/2) d0 behind the face; the kernel of a
+  // fluid particle at d0/2 in front reaches 2h past it.
+  return static_cast<int>(std::ceil(2. * sph.h_over_d0 - 1e-12));
+}
+double Scene::sph_dt_estimate() const noexcept {
+  return sph.cfl * h() / (fluid.c0 * (1. + sph.xi / 4.) + geometry.v0);
+}
+double Scene::foam_dt() const noexcept {
+  return foam.dt > 0. ? foam.dt : 0.3 * foam.cell / fluid.c0;
+}
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+/// Reads one table, remembering which keys it consumed so the rest can be
+/// reported as unknown.
+class TableReader {
+ public:
+  TableReader(const toml::table* t, std::string file, std::string table)
+      : t_(t), file_(std::move(file)), table_(std::move(table)) {}
+
+  [[nodiscard]] std::string where(const std::string& key) const {
+    return file_ + ": [" + table_ + "] " + key;
+  }
+
+  template <class T>
+  bool get(const std::string& key, T& out) {
+    used_.insert(key);
+    if (!t_) return false;
+    const toml::node* n = t_->get(key);
+    if (!n) return false;
+    if constexpr (std::is_same_v<T, bool>) {
+      auto v = n->value_exact<bool>();
+      if (!v) fail(key, "must be true or false");
+      out = *v;
+    } else if constexpr (std::is_same_v<T, int>) {
+      auto v = n->value_exact<int64_t>();
+      if (!v) fail(key, "must be an integer");
+      out = static_cast<int>(*v);
+    } else if constexpr (std::is_same_v<T, double>) {
+      auto v = n->value<double>();  // integers are accepted as reals
+      if (!v || !(n->is_floating_point() || n->is_integer())) fail(key, "must be a number");
+      out = *v;
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      auto v = n->value_exact<std::string>();
+      if (!v) fail(key, "must be a string");
+      out = *v;
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      const toml::array* a = n->as_array();
+      if (!a) fail(key, "must be an array of numbers");
+      out.clear();
+      for (const auto& e : *a) {
+        auto v = e.value<double>();
+        if (!v || !(e.is_floating_point() || e.is_integer())) fail(key, "must be an array of numbers");
+        out.push_back(*v);
+      }
+    }
+    return true;
+  }
+
+  template <class T>
+  void require(const std::string& key, T& out) {
+    if (!get(key, out)) throw SceneError(where(key) + ": missing (required key)");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw SceneError(where(key) + ": " + why);
+  }
+
+  void reject_unknown() const {
+    if (!t_) return;
+    for (const auto& [k, v] : *t_) {
+      const std::string key(k.str());
+      if (!used_.count(key)) {
+        std::string allowed;
+        for (const auto& u : used_) allowed += (allowed.empty() ? "" : ", ") + u;
+        throw SceneError(file_ + ": [" + table_ + "] " + key + ": unknown key (allowed: " +
+                         allowed + ")");
+      }
+    }
+  }
+
+ private:
+  const toml::table* t_;
+  std::string file_;
+  std::string table_;
+  std::set<std::string> used_;
+};
+
+void check_range(const std::string& where, double v, double lo, double hi, bool lo_open = true) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    throw SceneError(where + " = " + fmt(v) + ": out of range, allowed " +
+                     (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
+  }
+}
+
+void check_multiple(const std::string& where, double v, double d0, const std::string& what) {
+  const double n = v / d0;
+  if (std::abs(n - std::round(n)) > 1e-6 * std::max(1., n)) {
+    throw SceneError(where + " = " + fmt(v) + ": must be a whole multiple of " + what + " = " +
+                     fmt(d0) + " (the particle lattice fills it exactly)");
+  }
+}
+
+}  // namespace
+
+void validate(const Scene& s) {
+  const std::string f = s.source;
+  auto w = [&](const char* table, const char* key) { return f + ": [" + table + "] " + key; };
+  check_range(w("geometry", "h0"), s.geometry.h0, 0., 100.);
+  check_range(w("geometry", "v0"), s.geometry.v0, 0., 1e3, false);
+  check_range(w("geometry", "L"), s.geometry.L, 0., 1e4);
+  check_range(w("fluid", "rho0"), s.fluid.rho0, 0., 1e5);
+  check_range(w("fluid", "nu"), s.fluid.nu, 0., 1., false);
+  check_range(w("fluid", "g"), s.fluid.g, 0., 100., false);
+  check_range(w("fluid", "c0"), s.fluid.c0, 0., 1e4);
+  check_range(w("fluid", "gamma"), s.fluid.gamma, 1., 20., false);
+  if (s.fluid.c0 <= 5. * s.geometry.v0) {
+    throw SceneError(w("fluid", "c0") + " = " + fmt(s.fluid.c0) +
+                     ": must exceed 5 v0 = " + fmt(5. * s.geometry.v0) +
+                     " for a weakly compressible model");
+  }
+  check_range(w("sph", "d0"), s.sph.d0, 0., s.geometry.h0 / 4.);
+  check_range(w("sph", "h_over_d0"), s.sph.h_over_d0, 0.5, 3.);
+  check_range(w("sph", "xi"), s.sph.xi, 0., 2., false);
+  check_range(w("sph", "cfl"), s.sph.cfl, 0., 1.);
+  check_range(w("sph", "lj_D"), s.sph.lj_D, 0., 1e6, false);
+  check_range(w("sph", "riemann_eta"), s.sph.riemann_eta, 0., 1e3, false);
+  if (s.sph.lj_p1 <= s.sph.lj_p2 || s.sph.lj_p2 < 1 || s.sph.lj_p1 > 24) {
+    throw SceneError(w("sph", "lj_p1") + " = " + std::to_string(s.sph.lj_p1) + ", lj_p2 = " +
+                     std::to_string(s.sph.lj_p2) + ": need 1 <= lj_p2 < lj_p1 <= 24");
+  }
+  if (s.sph.threads < 0 || s.sph.threads > 1024) {
+    throw SceneError(w("sph", "threads") + " = " + std::to_string(s.sph.threads) +
+                     ": out of range, allowed [0, 1024]");
+  }
+  check_multiple(w("geometry", "L"), s.geometry.L, s.sph.d0, "[sph] d0");
+  check_multiple(w("geometry", "h0"), s.geometry.h0, s.sph.d0, "[sph] d0");
+  check_range(w("run", "end_time"), s.run.end_time, 0., 1e3);
+  for (double t : s.run.snapshot_times) check_range(w("run", "snapshot_times"), t, 0., s.run.end_time);
+  if (!std::is_sorted(s.run.snapshot_times.begin(), s.run.snapshot_times.end())) {
+    throw SceneError(w("run", "snapshot_times") + ": must be in increasing order");
+  }
+  if (s.probes.heights.empty()) throw SceneError(w("probes", "heights") + ": must list at least one height");
+  for (double y : s.probes.heights) {
+    check_range(w("probes", "heights"), y, 0., s.geometry.h0 + s.foam.air_layer, false);
+  }
+  check_range(w("probes", "interval"), s.probes.interval, 0., s.run.end_time);
+  check_range(w("probes", "x_offset"), s.probes.x_offset, 0., s.geometry.L / 2., false);
+  check_range(w("probes", "min_kernel_sum"), s.probes.min_kernel_sum, 0., 1.);
+  check_range(w("foam", "cell"), s.foam.cell, 0., s.geometry.h0 / 2.);
+  check_range(w("foam", "air_layer"), s.foam.air_layer, 0., 100.);
+  check_range(w("foam", "dt"), s.foam.dt, 0., s.run.end_time, false);
+  if (s.foam.solver != "compressibleInterFoam" && s.foam.solver != "interFoam") {
+    throw SceneError(w("foam", "solver") + " = \"" + s.foam.solver +
+                     "\": allowed \"compressibleInterFoam\" or \"interFoam\"");
+  }
+  if (s.physics.inflow) {
+    throw SceneError(w("physics", "inflow") + " = true: not available yet (allowed: false)");
+  }
+  if (s.physics.pressure_floor) {
+    throw SceneError(w("physics", "pressure_floor") + " = true: not available yet (allowed: false)");
+  }
+}
+
+Scene parse(const std::string& text, const std::string& source, const std::string& name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ":" << e.source().begin.column
+       << ": TOML syntax error: " << e.description();
+    throw SceneError(os.str());
+  }
+
+  Scene s;
+  s.name = name;
+  s.source = source;
+  s.text = text;
+
+  static const std::set<std::string> tables = {"geometry", "fluid", "physics", "sph",
+                                               "run",      "probes", "foam"};
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    if (key == "title") {
+      if (!v.is_string()) throw SceneError(source + ": title: must be a string");
+      s.title = *v.value<std::string>();
+      continue;
+    }
+    if (!tables.count(key)) {
+      throw SceneError(source + ": [" + key +
+                       "]: unknown table (allowed: title, geometry, fluid, physics, sph, run, "
+                       "probes, foam)");
+    }
+    if (!v.is_table()) throw SceneError(source + ": " + key + ": must be a table");
+  }
+  auto table = [&](const char* n) { return root.get_as<toml::table>(n); };
+
+  {
+    TableReader r(table("geometry"), source, "geometry");
+    if (!table("geometry")) throw SceneError(source + ": [geometry]: missing (required table)");
+    r.require("h0", s.geometry.h0);
+    r.require("v0", s.geometry.v0);
+    r.require("L", s.geometry.L);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("fluid"), source, "fluid");
+    if (!table("fluid")) throw SceneError(source + ": [fluid]: missing (required table)");
+    r.require("rho0", s.fluid.rho0);
+    r.require("c0", s.fluid.c0);
+    r.get("nu", s.fluid.nu);
+    r.get("g", s.fluid.g);
+    r.get("gamma", s.fluid.gamma);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("physics"), source, "physics");
+    r.get("gravity", s.physics.gravity);
+    r.get("viscosity", s.physics.viscosity);
+    r.get("density_diffusion", s.physics.density_diffusion);
+    r.get("lennard_jones", s.physics.lennard_jones);
+    r.get("inflow", s.physics.inflow);
+    r.get("pressure_floor", s.physics.pressure_floor);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("sph"), source, "sph");
+    r.get("d0", s.sph.d0);
+    r.get("h_over_d0", s.sph.h_over_d0);
+    r.get("xi", s.sph.xi);
+    r.get("cfl", s.sph.cfl);
+    s.sph.lj_D = 5. * s.fluid.g * s.geometry.h0;  // the paper's choice unless set
+    r.get("lj_D", s.sph.lj_D);
+    r.get("lj_p1", s.sph.lj_p1);
+    r.get("lj_p2", s.sph.lj_p2);
+    r.get("riemann_eta", s.sph.riemann_eta);
+    r.get("threads", s.sph.threads);
+    std::string b = to_string(s.sph.boundary);
+    if (r.get("boundary", b)) {
+      if (b == "paper") s.sph.boundary = Boundary::paper;
+      else if (b == "adami") s.sph.boundary = Boundary::adami;
+      else r.fail("boundary", "= \"" + b + "\": allowed \"paper\" or \"adami\"");
+    }
+    std::string fr = to_string(s.sph.front);
+    if (r.get("front", fr)) {
+      if (fr == "none") s.sph.front = Front::none;
+      else if (fr == "riemann") s.sph.front = Front::riemann;
+      else r.fail("front", "= \"" + fr + "\": allowed \"none\" or \"riemann\"");
+    }
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("run"), source, "run");
+    if (!table("run")) throw SceneError(source + ": [run]: missing (required table)");
+    r.require("end_time", s.run.end_time);
+    r.get("snapshot_times", s.run.snapshot_times);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("probes"), source, "probes");
+    if (!table("probes")) throw SceneError(source + ": [probes]: missing (required table)");
+    r.require("heights", s.probes.heights);
+    r.get("interval", s.probes.interval);
+    r.get("x_offset", s.probes.x_offset);
+    r.get("min_kernel_sum", s.probes.min_kernel_sum);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("foam"), source, "foam");
+    r.get("cell", s.foam.cell);
+    r.get("air_layer", s.foam.air_layer);
+    r.get("dt", s.foam.dt);
+    r.get("solver", s.foam.solver);
+    r.reject_unknown();
+  }
+  validate(s);
+  return s;
+}
+
+Scene load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path.string() + ": cannot open scene file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return parse(os.str(), path.string(), path.stem().string());
+}
+
+}  // namespace impact::scene
+
+namespace impact::scene {
+
+std::string apply_overrides(const std::string& text, const std::string& source,
+                            const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return text;
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(source + ": TOML syntax error: " + std::string(e.description()));
+  }
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    const auto dot = o.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+      throw SceneError("override '" + o + "': expected table.key=value");
+    }
+    const std::string table = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1);
+    toml::table parsed;
+    try {
+      parsed = toml::parse(std::string_view("v = " + o.substr(eq + 1)), std::string_view("override"));
+    } catch (const toml::parse_error& e) {
+      throw SceneError("override '" + o + "': value is not TOML: " + std::string(e.description()));
+    }
+    if (!root.contains(table)) root.insert(table, toml::table{});
+    toml::table* t = root.get_as<toml::table>(table);
+    if (!t) throw SceneError("override '" + o + "': " + table + " is not a table");
+    t->insert_or_assign(key, *parsed.get("v"));
+  }
+  std::ostringstream os;
+  os << "# " << source << " with overrides:";
+  for (const auto& o : overrides) os << " " << o;
+  os << "\n" << root << "\n";
+  return os.str();
+}
+
+}  // namespace impact::scene

@@ -1,0 +1,18 @@
+configure_file(include/impact/sph/version.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/impact/sph/version.hpp @ONLY)
+
+add_library(impact_sph
+  src/particles.cpp
+  src/cell_list.cpp
+  src/solver.cpp
+  src/geometry.cpp
+  src/run.cpp)
+add_library(impact::sph ALIAS impact_sph)
+target_include_directories(impact_sph PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_features(impact_sph PUBLIC cxx_std_20)
+target_link_libraries(impact_sph
+  PUBLIC impact::scene Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE impact::h5 impact::warnings impact::fast)
+
+add_executable(sph app/sph_main.cpp)
+target_link_libraries(sph PRIVATE impact::sph impact::warnings)

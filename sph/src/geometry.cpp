@@ -1,0 +1,62 @@
+/// \file geometry.cpp
+#include "impact/sph/geometry.hpp"
+
+#include <cmath>
+
+namespace impact::sph {
+
+namespace {
+int cells(Real a, Real b, Real d0) { return static_cast<int>(std::lround((b - a) / d0)); }
+}  // namespace
+
+void add_fluid_block(Particles& P, Real x0, Real x1, Real y0, Real y1, Real d0, Real u, Real v,
+                     const Tait& eos, const std::function<Real(Real)>& p_of_y) {
+  const int nx = cells(x0, x1, d0), ny = cells(y0, y1, d0);
+  for (int j = 0; j < ny; ++j) {
+    const Real y = y0 + (j + 0.5) * d0;
+    const Real rho = eos.density(p_of_y(y));
+    for (int i = 0; i < nx; ++i) {
+      const Real x = x0 + (i + 0.5) * d0;
+      // Each particle carries the mass of its lattice cell at its initial density.
+      P.add(Kind::fluid, x, y, u, v, rho, rho * d0 * d0);
+    }
+  }
+}
+
+void add_boundary_block(Particles& P, Kind k, Real x0, Real x1, Real y0, Real y1, Real d0,
+                        Real rho0, Real nx, Real ny, const Tait& eos,
+                        const std::function<Real(Real)>& p_of_y) {
+  const int ni = cells(x0, x1, d0), nj = cells(y0, y1, d0);
+  for (int j = 0; j < nj; ++j) {
+    const Real y = y0 + (j + 0.5) * d0;
+    const Real rho = eos.density(p_of_y(y));
+    for (int i = 0; i < ni; ++i) {
+      P.add(k, x0 + (i + 0.5) * d0, y, 0., 0., rho, rho0 * d0 * d0, nx, ny);
+    }
+  }
+}
+
+Particles build_impact(const scene::Scene& s) {
+  const Real d0 = s.sph.d0, h0 = s.geometry.h0, L = s.geometry.L;
+  const Real rho0 = s.fluid.rho0;
+  const Real g = s.physics.gravity ? s.fluid.g : 0.;
+  const Tait eos(rho0, s.fluid.c0, s.fluid.gamma);
+  const int nl = s.boundary_layers();
+  const Real t = nl * d0;  // boundary thickness
+  const Real top = h0 + s.foam.air_layer;
+  auto hydro = [&](Real y) { return y < h0 ? rho0 * g * (h0 - y) : 0.; };
+
+  Particles P;
+  P.reserve(static_cast<std::size_t>(s.fluid_nx()) * s.fluid_ny() +
+            static_cast<std::size_t>(nl) * (s.fluid_nx() + 2 * nl + static_cast<int>(top / d0) + 2));
+  add_fluid_block(P, 0., L, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
+  // Bed under the water, extended behind the back end by the boundary thickness.
+  add_boundary_block(P, Kind::bed, -t, L, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  // Corner (below the bed face, behind the wall face): part of the wall, no normal.
+  add_boundary_block(P, Kind::wall, L, L + t, -t, 0., d0, rho0, 0., 0., eos, hydro);
+  // Wall up to the top of the Eulerian domain.
+  add_boundary_block(P, Kind::wall, L, L + t, 0., top, d0, rho0, -1., 0., eos, hydro);
+  return P;
+}
+
+}  // namespace impact::sph

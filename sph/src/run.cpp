@@ -1,0 +1,297 @@
+/// \file run.cpp
+#include "impact/sph/run.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "impact/h5/h5.hpp"
+#include "impact/sph/geometry.hpp"
+#include "impact/sph/version.hpp"
+
+namespace impact::sph {
+
+double probe_x(const scene::Scene& s) { return s.geometry.L - s.probes.x_offset; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Wall force per unit width: the integral of the Shepard-interpolated fluid
+/// pressure along the wall face x = L, sampled every d0 / 2 up to where the
+/// kernel sum says the water ends.
+double wall_force(const Solver& S, const scene::Scene& s) {
+  const double dy = 0.5 * s.sph.d0;
+  const double xw = s.geometry.L;
+  const double top = s.geometry.h0 + s.foam.air_layer;
+  double F = 0.;
+  for (double y = 0.5 * dy; y < top; y += dy) {
+    const ProbeReading r = S.probe(xw, y);
+    if (r.kernel_sum >= s.probes.min_kernel_sum) F += r.p * dy;
+  }
+  return F;
+}
+
+/// The HDF5 run file and its XDMF index.
+class RunWriter {
+ public:
+  RunWriter(const scene::Scene& s, const Solver& S, const std::filesystem::path& dir)
+      : scene_(s), dir_(dir) {
+    std::filesystem::create_directories(dir);
+    path_ = dir / (s.name + ".h5");
+    xdmf_ = dir / (s.name + ".xmf");
+    std::filesystem::remove(xdmf_);
+    file_ = h5::File::create(path_);
+    const hid_t root = file_.id();
+    h5::write_attr(root, "complete", std::int64_t{0});
+    h5::write_attr(root, "status", std::string("running"));
+    h5::write_attr(root, "version", std::string(kVersion));
+    h5::write_attr(root, "solver", std::string("sph"));
+    h5::write_attr(root, "scene_name", s.name);
+    h5::write_attr(root, "scene_source", s.source);
+    h5::write_attr(root, "scene_text", s.text);
+    h5::write_attr(root, "boundary", std::string(scene::to_string(s.sph.boundary)));
+    h5::write_attr(root, "front", std::string(scene::to_string(s.sph.front)));
+    h5::write_attr(root, "n_fluid", static_cast<std::int64_t>(S.particles().count_fluid()));
+    h5::write_attr(root, "n_boundary", static_cast<std::int64_t>(S.particles().count_boundary()));
+    h5::write_attr(root, "threads", static_cast<std::int64_t>(s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads()));
+    h5::write_attr(root, "d0", s.sph.d0);
+    h5::write_attr(root, "h", s.h());
+    h5::write_attr(root, "c0", s.fluid.c0);
+    h5::write_attr(root, "rho0", s.fluid.rho0);
+    h5::write_attr(root, "v0", s.geometry.v0);
+    h5::write_attr(root, "h0", s.geometry.h0);
+    h5::write_attr(root, "L", s.geometry.L);
+    h5::write_attr(root, "p_J", s.p_J());
+
+    probes_ = file_.group("probes");
+    h5::write(probes_.id(), "heights", s.probes.heights);
+    h5::write_attr(probes_.id(), "x", probe_x(s));
+    h5::write_attr(probes_.id(), "min_kernel_sum", s.probes.min_kernel_sum);
+    h5::write_attr(probes_.id(), "rule", std::string("sum W V p / sum W V over fluid particles"));
+    series_ = file_.group("series");
+    const std::size_t np = s.probes.heights.size();
+    for (const char* name : {"t", "step", "dt", "p_max", "p_max_x", "p_max_y", "wall_force",
+                             "e_kinetic", "e_potential", "e_elastic"}) {
+      cols_.emplace_back(series_.id(), name, 1);
+    }
+    probe_p_ = h5::Series(series_.id(), "probe_p", np);
+    probe_w_ = h5::Series(series_.id(), "probe_kernel_sum", np);
+    snaps_ = file_.group("snapshots");
+    file_.flush();
+  }
+
+  void sample(const Solver& S) {
+    const FieldPeak f = S.field_peak();
+    const Energy e = S.energy();
+    const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
+                           wall_force(S, scene_), e.kinetic, e.potential, e.elastic};
+    for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
+    const double xp = probe_x(scene_);
+    row_p_.clear();
+    row_w_.clear();
+    for (double y : scene_.probes.heights) {
+      const ProbeReading r = S.probe(xp, y);
+      row_w_.push_back(r.kernel_sum);
+      row_p_.push_back(r.kernel_sum >= scene_.probes.min_kernel_sum
+                           ? r.p
+                           : std::numeric_limits<double>::quiet_NaN());
+    }
+    probe_p_.append(row_p_.data());
+    probe_w_.append(row_w_.data());
+    file_.flush();
+  }
+
+  void snapshot(const Solver& S) {
+    const Particles& P = S.particles();
+    char name[32];
+    std::snprintf(name, sizeof name, "%04zu", times_.size());
+    h5::Handle g = file_.group("snapshots/" + std::string(name));
+    h5::write_attr(g.id(), "t", S.time());
+    h5::write_attr(g.id(), "step", static_cast<std::int64_t>(S.steps()));
+    h5::write(g.id(), "x", P.x);
+    h5::write(g.id(), "y", P.y);
+    h5::write(g.id(), "u", P.u);
+    h5::write(g.id(), "v", P.v);
+    h5::write(g.id(), "p", P.p);
+    h5::write(g.id(), "rho", P.rho);
+    std::vector<std::uint8_t> kind(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) kind[i] = static_cast<std::uint8_t>(P.kind[i]);
+    h5::write(g.id(), "type", kind);
+    h5::write(g.id(), "id", P.id);
+    times_.push_back(S.time());
+    file_.flush();
+    write_xdmf(P.size());
+  }
+
+  void finish(const Solver& S, double ct) {
+    const hid_t root = file_.id();
+    h5::write_attr(root, "steps", static_cast<std::int64_t>(S.steps()));
+    h5::write_attr(root, "ct_s", ct);
+    h5::write_attr(root, "end_time", S.time());
+    h5::write_attr(root, "pairs", static_cast<std::int64_t>(S.pair_count()));
+    h5::write_attr(root, "status", std::string("complete"));
+    h5::write_attr(root, "complete", std::int64_t{1});
+    file_.flush();
+  }
+
+  void fail(const Solver& S, const std::string& why, double ct) {
+    const hid_t root = file_.id();
+    h5::write_attr(root, "steps", static_cast<std::int64_t>(S.steps()));
+    h5::write_attr(root, "ct_s", ct);
+    h5::write_attr(root, "end_time", S.time());
+    h5::write_attr(root, "status", "failed: " + why);
+    file_.flush();
+  }
+
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] const std::filesystem::path& xdmf() const { return xdmf_; }
+
+ private:
+  /// ParaView index of the snapshots: a temporal collection of point clouds,
+  /// geometry joined from the x and y datasets. Written to a temporary file
+  /// and renamed, so a reader never sees half of it.
+  void write_xdmf(std::size_t n) const {
+    const std::string h5name = path_.filename().string();
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+       << "<Xdmf Version=\"2.0\">\n <Domain>\n"
+       << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < times_.size(); ++k) {
+      char g[64];
+      std::snprintf(g, sizeof g, "/snapshots/%04zu", k);
+      auto item = [&](const char* ds, const char* type, int prec) {
+        std::ostringstream d;
+        d << "<DataItem Dimensions=\"" << n << "\" NumberType=\"" << type << "\" Precision=\""
+          << prec << "\" Format=\"HDF\">" << h5name << ":" << g << "/" << ds << "</DataItem>";
+        return d.str();
+      };
+      os << "   <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
+         << "    <Time Value=\"" << times_[k] << "\"/>\n"
+         << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+         << "    <Geometry GeometryType=\"XY\">\n"
+         << "     <DataItem ItemType=\"Function\" Function=\"JOIN($0, $1)\" Dimensions=\"" << n
+         << " 2\">\n      " << item("x", "Float", 8) << "\n      " << item("y", "Float", 8)
+         << "\n     </DataItem>\n    </Geometry>\n";
+      for (const char* a : {"u", "v", "p", "rho"}) {
+        os << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">\n     "
+           << item(a, "Float", 8) << "\n    </Attribute>\n";
+      }
+      os << "    <Attribute Name=\"type\" AttributeType=\"Scalar\" Center=\"Node\">\n     "
+         << item("type", "UChar", 1) << "\n    </Attribute>\n   </Grid>\n";
+    }
+    os << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    const auto tmp = xdmf_.string() + ".tmp";
+    {
+      std::ofstream out(tmp);
+      out << os.str();
+    }
+    std::filesystem::rename(tmp, xdmf_);
+  }
+
+  const scene::Scene& scene_;
+  std::filesystem::path dir_, path_, xdmf_;
+  h5::File file_;
+  h5::Handle probes_, series_, snaps_;
+  std::vector<h5::Series> cols_;
+  h5::Series probe_p_, probe_w_;
+  std::vector<double> row_p_, row_w_;
+  std::vector<double> times_;
+};
+
+std::string fmt_time(double s) {
+  char b[32];
+  if (s < 120.) std::snprintf(b, sizeof b, "%.1f s", s);
+  else std::snprintf(b, sizeof b, "%.1f min", s / 60.);
+  return b;
+}
+
+}  // namespace
+
+RunSummary run(const scene::Scene& s, const RunOptions& opt) {
+  const double t_end = opt.end_time.value_or(s.run.end_time);
+  if (!(t_end > 0.)) throw RunError("end time must be positive");
+  Solver S(SolverConfig::from(s), build_impact(s));
+  RunWriter out(s, S, opt.out_dir);
+
+  RunSummary sum;
+  sum.file = out.path();
+  sum.xdmf = out.xdmf();
+  sum.n_fluid = S.particles().count_fluid();
+  sum.n_boundary = S.particles().count_boundary();
+  sum.peak.p = std::numeric_limits<double>::lowest();
+
+  std::vector<double> snaps;
+  for (double t : s.run.snapshot_times) {
+    if (t <= t_end * (1. + 1e-12)) snaps.push_back(std::min(t, t_end));
+  }
+  const double dts = s.probes.interval;
+  long k_sample = 0;  // next sample index; sample k sits at k * dts
+  std::size_t k_snap = 0;
+  const auto t0 = Clock::now();
+  auto last_print = t0;
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const double tol = 1e-12 * std::max(t_end, 1e-30);
+
+  auto observe = [&] {
+    if (S.time() + tol >= static_cast<double>(k_sample) * dts) {
+      out.sample(S);
+      const FieldPeak f = S.field_peak();
+      if (f.p > sum.peak.p) {
+        sum.peak = f;
+        sum.peak_time = S.time();
+      }
+      while (static_cast<double>(k_sample) * dts <= S.time() + tol) ++k_sample;
+    }
+    while (k_snap < snaps.size() && S.time() + tol >= snaps[k_snap]) {
+      out.snapshot(S);
+      ++k_snap;
+    }
+  };
+
+  try {
+    observe();
+    while (S.time() < t_end - tol) {
+      double target = std::min(t_end, static_cast<double>(k_sample) * dts);
+      if (k_snap < snaps.size()) target = std::min(target, snaps[k_snap]);
+      S.step(target);
+      const bool at_output = S.time() + tol >= target;
+      if (at_output && !S.finite()) {
+        throw RunError("non-finite particle state at step " + std::to_string(S.steps()) +
+                       ", ST " + std::to_string(S.time()) + " s");
+      }
+      observe();
+      if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() >=
+                              opt.progress_every_s) {
+        last_print = Clock::now();
+        const double el = elapsed();
+        const double eta = el * (t_end - S.time()) / std::max(S.time(), 1e-30);
+        std::fprintf(stderr, "sph %s: step %ld  ST %.4e s  dt %.3e s  CT %s  ETA %s\n",
+                     s.name.c_str(), S.steps(), S.time(), S.last_dt(), fmt_time(el).c_str(),
+                     fmt_time(eta).c_str());
+      }
+    }
+    if (!S.finite()) {
+      throw RunError("non-finite particle state at step " + std::to_string(S.steps()));
+    }
+  } catch (const std::exception& e) {
+    out.fail(S, e.what(), elapsed());
+    throw RunError(s.name + ": run failed: " + e.what() + " (run file " + out.path().string() +
+                   " left marked incomplete)");
+  }
+  sum.steps = S.steps();
+  sum.ct_s = elapsed();
+  sum.end_time = S.time();
+  sum.pairs = S.pair_count();
+  out.finish(S, sum.ct_s);
+  return sum;
+}
+
+}  // namespace impact::sph
