@@ -29,6 +29,7 @@ set(IMPACT_VERSION_STRING "${PROJECT_VERSION}+${IMPACT_GIT_VERSION}")
 add_subdirectory(scene)
 add_subdirectory(h5)
 add_subdirectory(compare)
+add_subdirectory(foam_case)
 add_subdirectory(sph)
 
 if(IMPACT_BUILD_TESTS)

@@ -1,0 +1,10 @@
+# The Eulerian case: the OpenFOAM template lives beside this file; the
+# foam-settings command writes its caseSettings dictionary from a scene.
+add_library(impact_foam_settings src/case_settings.cpp)
+add_library(impact::foam_settings ALIAS impact_foam_settings)
+target_include_directories(impact_foam_settings PUBLIC src)
+target_compile_features(impact_foam_settings PUBLIC cxx_std_20)
+target_link_libraries(impact_foam_settings PUBLIC impact::scene PRIVATE impact::warnings)
+
+add_executable(foam-settings src/foam_settings_main.cpp)
+target_link_libraries(foam-settings PRIVATE impact::foam_settings impact::warnings)

@@ -1,0 +1,51 @@
+/// \file case_settings.hpp
+/// \brief The OpenFOAM case's `caseSettings` dictionary, written from a Scene:
+///        every number of the Eulerian case in one place, used as `$var` by
+///        blockMeshDict, the fields, thermophysical properties and controlDict.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "impact/scene/scene.hpp"
+
+namespace impact::foam {
+
+/// Options that change the case without changing the scene.
+struct SettingsOptions {
+  double end_time = 0.;  ///< simulated time [s]; 0 = the scene's run.end_time
+  double dt = 0.;        ///< fixed time step [s]; 0 = Scene::foam_dt()
+};
+
+/// Ambient (atmospheric) pressure of the case [Pa]; gauge p = p - kAmbient.
+inline constexpr double kAmbient = 1e5;
+/// Reference temperature of both phases [K].
+inline constexpr double kTemperature = 300.;
+/// Lowest absolute pressure the solver allows (pMin) [Pa].
+inline constexpr double kPMin = 1e3;
+
+/// \brief Numbers derived from a scene for the case; checked on construction.
+struct CaseNumbers {
+  double dx = 0.;          ///< square cell size [m]
+  int nx = 0, ny = 0;      ///< cells along x (0..L) and y (0..h0 + air_layer)
+  double y_top = 0.;       ///< top of the domain [m]
+  double z_mid = 0.;       ///< mid-thickness of the one-cell-thick slab [m]
+  double dt = 0.;          ///< fixed time step [s]
+  long n_steps = 0;        ///< time steps to the end
+  double end_time = 0.;    ///< n_steps * dt [s]
+  double water_R = 0.;     ///< perfectFluid R = c0^2 / T [J/kg/K]
+  double water_rho0 = 0.;  ///< perfectFluid rho0, so that rho(kAmbient) = scene rho0 [kg/m3]
+  long probe_every = 1;    ///< probes write every this many steps
+  std::vector<double> snapshots;   ///< snapshot times that fall within the run [s]
+  std::vector<long> snapshot_steps;  ///< the time step nearest each snapshot
+};
+
+/// \brief Derive and check the case numbers. Throws scene::SceneError naming
+///        the scene key when the scene cannot be meshed as asked (L, h0 and
+///        air_layer must be whole multiples of [foam] cell).
+[[nodiscard]] CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt = {});
+
+/// \brief The text of the caseSettings dictionary for a scene.
+[[nodiscard]] std::string case_settings(const scene::Scene& s, const SettingsOptions& opt = {});
+
+}  // namespace impact::foam
