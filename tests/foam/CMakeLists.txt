@@ -1,0 +1,27 @@
+# Tests of the OpenFOAM case (label foam): foam-settings against the scene
+# library, and the real Allrun on a coarse scene in temporary folders.
+get_filename_component(_impact_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+add_executable(foam_settings_test foam_settings_test.cpp)
+target_link_libraries(foam_settings_test PRIVATE impact::foam_settings GTest::gtest_main impact::warnings)
+target_compile_definitions(foam_settings_test PRIVATE
+  FOAM_SETTINGS_BIN="$<TARGET_FILE:foam-settings>"
+  IMPACT_SOURCE_DIR="${_impact_root}"
+  FOAM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME foam_settings COMMAND foam_settings_test)
+set_tests_properties(foam_settings PROPERTIES LABELS foam)
+
+find_program(IMPACT_COMPRESSIBLE_INTER_FOAM compressibleInterFoam)
+if(IMPACT_COMPRESSIBLE_INTER_FOAM)
+  # Allrun finds foam-settings in $IMPACT_BUILD_DIR/foam_case/
+  set(_foam_env "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/..")
+  foreach(_t coarse parallel failure)
+    add_test(NAME foam_case_${_t}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_case_${_t}.sh
+              ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(foam_case_${_t} PROPERTIES
+      LABELS foam ENVIRONMENT "${_foam_env}" TIMEOUT 300 RUN_SERIAL TRUE)
+  endforeach()
+else()
+  message(STATUS "compressibleInterFoam not found: the OpenFOAM case tests are skipped")
+endif()

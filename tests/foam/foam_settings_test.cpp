@@ -1,0 +1,169 @@
+/// \file foam_settings_test.cpp
+/// \brief foam-settings writes the scene's numbers into caseSettings, and
+///        refuses a bad scene with the scene library's own message.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "case_settings.hpp"
+#include "impact/scene/scene.hpp"
+
+namespace {
+
+using impact::foam::case_settings;
+namespace scene = impact::scene;
+
+/// Top-level "key value;" entries of an OpenFOAM dictionary text (comments,
+/// sub-dictionaries and multi-line lists are skipped).
+std::map<std::string, std::string> entries(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto c = line.find("//");
+    if (c != std::string::npos) line.resize(c);
+    const auto semi = line.find(';');
+    if (semi == std::string::npos || line.empty() || line[0] == ' ') continue;
+    std::istringstream ls(line.substr(0, semi));
+    std::string key, rest, word;
+    ls >> key;
+    while (ls >> word) rest += (rest.empty() ? "" : " ") + word;
+    out[key] = rest;
+  }
+  return out;
+}
+
+double number(const std::map<std::string, std::string>& e, const std::string& key) {
+  const auto it = e.find(key);
+  if (it == e.end()) throw std::runtime_error("caseSettings has no " + key);
+  return std::stod(it->second);
+}
+
+std::vector<double> list(const std::map<std::string, std::string>& e, const std::string& key) {
+  std::string s = e.at(key);
+  for (char& ch : s)
+    if (ch == '(' || ch == ')') ch = ' ';
+  std::istringstream in(s);
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
+/// Runs a command, returning its exit status and its stdout and stderr together.
+std::pair<int, std::string> run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return {-1, out};
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+void expect_rel(double got, double want, double tol = 1e-9) {
+  EXPECT_NEAR(got, want, tol * std::max(1e-300, std::abs(want)));
+}
+
+class PaperScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
+  const scene::Scene s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/" + GetParam());
+  const auto e = entries(case_settings(s));
+  expect_rel(number(e, "h0"), s.geometry.h0);
+  expect_rel(number(e, "v0"), s.geometry.v0);
+  expect_rel(number(e, "L"), s.geometry.L);
+  expect_rel(number(e, "c0"), s.fluid.c0);
+  expect_rel(number(e, "rho0"), s.fluid.rho0);
+  expect_rel(number(e, "nu"), s.fluid.nu);
+  expect_rel(number(e, "g"), s.fluid.g);
+  expect_rel(number(e, "pJ"), s.p_J());
+  expect_rel(number(e, "cell"), s.foam.cell);
+  expect_rel(number(e, "airLayer"), s.foam.air_layer);
+  expect_rel(number(e, "yTop"), s.geometry.h0 + s.foam.air_layer);
+  EXPECT_EQ(number(e, "nx"), std::round(s.geometry.L / s.foam.cell));
+  EXPECT_EQ(number(e, "ny"), std::round((s.geometry.h0 + s.foam.air_layer) / s.foam.cell));
+  expect_rel(number(e, "zThick"), s.foam.cell);
+  // Fixed time step and end time: whole steps, within half a step of the scene.
+  const double dt = number(e, "deltaT");
+  expect_rel(dt, s.foam_dt());
+  const double n = number(e, "nSteps");
+  expect_rel(number(e, "endTime"), n * dt);
+  EXPECT_LE(std::abs(number(e, "endTime") - s.run.end_time), 0.5 * dt);
+  // Water: perfectFluid rho = rho0' + p / (R T) has sound speed c0 and rho0 at pAmb.
+  const double R = number(e, "waterR"), T = number(e, "TAmb"), pAmb = number(e, "pAmb");
+  expect_rel(std::sqrt(R * T), s.fluid.c0);
+  expect_rel(number(e, "waterRho0") + pAmb / (R * T), s.fluid.rho0);
+  expect_rel(number(e, "waterMu"), s.fluid.rho0 * s.fluid.nu);
+  // Probes: the scene's heights, on the wall face, sampled at the scene interval.
+  const auto heights = list(e, "probeHeights");
+  ASSERT_EQ(heights.size(), s.probes.heights.size());
+  for (std::size_t i = 0; i < heights.size(); ++i) expect_rel(heights[i], s.probes.heights[i]);
+  expect_rel(number(e, "probeInterval"), s.probes.interval);
+  EXPECT_LE(number(e, "probeEvery") * dt, s.probes.interval * (1 + 1e-9));
+  // Snapshots: the scene's times.
+  const auto snaps = list(e, "snapshotTimes");
+  ASSERT_EQ(snaps.size(), s.run.snapshot_times.size());
+  for (std::size_t i = 0; i < snaps.size(); ++i) expect_rel(snaps[i], s.run.snapshot_times[i]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("impact-c1400.toml", "impact-c700.toml"));
+
+TEST(FoamSettings, EndAndTimeStepOverridesChangeOnlyTheCase) {
+  const std::string scene_file = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
+  const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + scene_file + " --end 2e-4 --dt 1e-6");
+  ASSERT_EQ(rc, 0) << out;
+  const auto e = entries(out);
+  expect_rel(number(e, "deltaT"), 1e-6);
+  EXPECT_EQ(number(e, "nSteps"), 200);
+  expect_rel(number(e, "endTime"), 2e-4);
+  EXPECT_TRUE(list(e, "snapshotTimes").empty());  // all past the end
+  expect_rel(number(e, "c0"), 1400.);
+}
+
+TEST(FoamSettings, BadSceneIsRefusedWithTheSceneLibraryMessage) {
+  const std::string bad = std::string(FOAM_TEST_DIR) + "/bad-cell.toml";
+  std::string want;
+  try {
+    (void)scene::load(bad);
+    FAIL() << bad << " was accepted by the scene library";
+  } catch (const scene::SceneError& err) {
+    want = err.what();
+  }
+  const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + bad);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find(want), std::string::npos) << "expected: " << want << "\ngot: " << out;
+}
+
+TEST(FoamSettings, BadOverrideIsRefusedWithTheSceneLibraryMessage) {
+  const std::string file = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
+  const std::vector<std::string> overrides{"fluid.c0=-1.0"};
+  std::string want;
+  try {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    (void)scene::parse(scene::apply_overrides(text.str(), file, overrides), file, "impact-c1400");
+    FAIL() << "c0 = -1 was accepted by the scene library";
+  } catch (const scene::SceneError& err) {
+    want = err.what();
+  }
+  const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + file + " --set " + overrides[0]);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find(want), std::string::npos) << "expected: " << want << "\ngot: " << out;
+}
+
+TEST(FoamSettings, MeshMustFitTheLayer) {
+  scene::Scene s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml");
+  s.foam.cell = 0.03;  // 4 m / 0.03 m is not whole
+  scene::validate(s);
+  EXPECT_THROW((void)case_settings(s), scene::SceneError);
+}
+
+}  // namespace
