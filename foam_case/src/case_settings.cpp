@@ -125,7 +125,8 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   for (double y : s.probes.heights) o << "    (" << num(x_in) << " " << num(y) << " " << num(c.z_mid) << ")\n";
   o << ");\n";
   o << "\n// One surfaces function object per snapshot, active for the single step\n"
-       "// nearest the snapshot time (OpenFOAM widens the window by dt/2 each side) (system/snapshotSurfaces is the template)\n";
+       "// nearest the snapshot time (OpenFOAM widens the window by dt/2 each side;\n"
+       "// system/snapshotSurfaces is the template)\n";
   o << "snapshotFunctions\n{\n";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) {
     const double tk = static_cast<double>(c.snapshot_steps[i]) * c.dt;
