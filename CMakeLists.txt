@@ -35,7 +35,7 @@ add_subdirectory(sph)
 if(IMPACT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  #add_subdirectory(tests)
+  add_subdirectory(tests)
 endif()
 
 if(IMPACT_BUILD_BENCH)

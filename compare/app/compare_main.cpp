@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     std::printf("bed probe  y = %.3f m: plateau RMS %.2f %% (peak %.2f %%), relief RMS %.2f %% (peak %.2f %%), 0-1 ms RMS %.2f %%\n",
                 yb, 100. * pl.rms_rel, 100. * pl.peak_rel, 100. * rl.rms_rel, 100. * rl.peak_rel, 100. * all.rms_rel);
     for (const auto& sn : r.snapshots) {
-      const double xf = s.geometry.L - s.fluid.c0 * sn.t - 0.1;
+      const double xf = s.geometry.L - 1.05 * s.fluid.c0 * sn.t - 0.1;  // ahead of the smeared front
       double mx = 0., s2 = 0.;
       int n = 0;
       for (std::size_t i = 0; i < sn.x.size(); ++i) {

@@ -277,6 +277,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("d0", s.sph.d0);
     r.get("h_over_d0", s.sph.h_over_d0);
     r.get("xi", s.sph.xi);
+    r.get("diffusion_hydrostatic", s.sph.diffusion_hydrostatic);
     r.get("cfl", s.sph.cfl);
     s.sph.lj_D = 5. * s.fluid.g * s.geometry.h0;  // the paper's choice unless set
     r.get("lj_D", s.sph.lj_D);

@@ -23,6 +23,7 @@ SolverConfig SolverConfig::from(const scene::Scene& s) {
   c.nu = s.fluid.nu;
   c.g = s.fluid.g;
   c.xi = s.sph.xi;
+  c.diffusion_hydrostatic = s.sph.diffusion_hydrostatic;
   c.cfl = s.sph.cfl;
   c.gravity = s.physics.gravity;
   c.viscosity = s.physics.viscosity;
@@ -169,7 +170,7 @@ void Solver::adami_boundary() {
 ///    with the sign that makes compression raise density (the paper's M = log(1/rho)
 ///    obeys dM/dt = -div v, so its eq. 2a carries the opposite sign);
 ///  dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij             (2b)
-///          + sum_j V_j 19.6 nu (v_ij . r_ij) / (r_ij^2 + 0.01 h^2) grad_i W_ij   (dissipative sign)
+///          + sum_j (m_j/rho_ij) 19.6 nu (v_ij . r_ij) / (r_ij^2 + 0.01 h^2) grad_i W_ij (dissipative sign)
 ///          + Lennard-Jones repulsion from boundary particles closer than d0      (9)
 ///          [+ Riemann dissipation: - sum_j m_j beta rho_bar c0 dU / (rho_i rho_j) grad_i W_ij,
 ///             dU = (v_i - v_j) . e_ij > 0 only, beta = min(eta dU / c0, 1); Zhang, Hu &
@@ -182,6 +183,8 @@ void Solver::rates_impl() {
   const Real h = cfg_.h;
   const Real r2max = 4. * h * h;
   const Real diff_k = cfg_.xi * h * cfg_.c0;
+  // ry = y_i - y_j, so the hydrostatic difference (log rho_j - log rho_i)_H = (g / c0^2) ry.
+  const Real hyd_k = (cfg_.gravity && cfg_.diffusion_hydrostatic) ? -cfg_.g / (cfg_.c0 * cfg_.c0) : 0.;
   const Real visc_k = 19.6 * cfg_.nu;
   const Real eps_h2 = 0.01 * h * h;
   const Real d0 = cfg_.d0;
@@ -233,7 +236,12 @@ void Solver::rates_impl() {
           const Real Vj = VOL[j];
           // eq. (2a)
           Real drate = Vj * vdotr * F;
-          if constexpr (Diff) drate += diff_k * Vj * (-2. * (LR[j] - lri)) * F;
+          if constexpr (Diff) {
+            // psi_ij . grad_i W_ij = -2 (log rho_j - log rho_i) F, less the hydrostatic
+            // part -(g / c0^2) (y_j - y_i) when asked (Antuono et al. 2012).
+            const Real dlog = (LR[j] - lri) - hyd_k * ry;
+            drate += diff_k * Vj * (-2. * dlog) * F;
+          }
           dlr += drate;
           // eq. (8)
           zeta = std::max(zeta, std::abs(vdotr) / r2);
@@ -248,7 +256,9 @@ void Solver::rates_impl() {
               coef -= M[j] * beta * 0.5 * (rhoi + rhoj) * c0 * dU / (rhoi * rhoj);
             }
           }
-          if constexpr (Visc) coef += Vj * visc_k * vdotr / (r2 + eps_h2);
+          // The paper's V_j taken as m_j / rho_bar_ij: equal at uniform density, and
+          // symmetric in i, j so that the pair forces conserve momentum.
+          if constexpr (Visc) coef += 2. * M[j] / (rhoi + RHO[j]) * visc_k * vdotr / (r2 + eps_h2);
           ax += coef * F * rx;
           ay += coef * F * ry;
           if constexpr (LJ) {

@@ -31,6 +31,7 @@ struct SolverConfig {
   Real nu = 1e-6;
   Real g = 9.81;
   Real xi = 0.1;
+  bool diffusion_hydrostatic = false;  ///< subtract the hydrostatic density difference in psi_ij
   Real cfl = 0.25;
   bool gravity = false;
   bool viscosity = false;

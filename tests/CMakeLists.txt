@@ -1,0 +1,32 @@
+include(GoogleTest)
+
+# Unit tests of each room, one executable per room.
+add_executable(test_scene test_scene.cpp)
+target_link_libraries(test_scene PRIVATE impact::scene GTest::gtest_main impact::warnings)
+target_compile_definitions(test_scene PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_scene PROPERTIES LABELS unit)
+
+add_executable(test_sph_core test_kernel.cpp test_cell_list.cpp test_eos.cpp)
+target_link_libraries(test_sph_core PRIVATE impact::sph GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_sph_core PROPERTIES LABELS unit)
+
+add_executable(test_reference test_reference.cpp)
+target_link_libraries(test_reference PRIVATE impact::compare GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_reference PROPERTIES LABELS unit)
+
+add_executable(test_sph_physics test_sph_physics.cpp)
+target_link_libraries(test_sph_physics PRIVATE impact::sph impact::compare impact::h5
+  GTest::gtest_main impact::warnings)
+target_compile_definitions(test_sph_physics PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACT_SPH_BIN="$<TARGET_FILE:sph>")
+add_dependencies(test_sph_physics sph)
+# One OpenMP thread per test: ctest runs tests side by side.
+gtest_discover_tests(test_sph_physics PROPERTIES LABELS physics TIMEOUT 600
+  ENVIRONMENT OMP_NUM_THREADS=1
+  DISCOVERY_TIMEOUT 60)
+
+# The sph command on bad input.
+add_test(NAME sph_cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -DSPH=$<TARGET_FILE:sph> -DSRC=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_cli.cmake)
+set_tests_properties(sph_cli_bad_input PROPERTIES LABELS unit)

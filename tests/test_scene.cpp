@@ -1,0 +1,149 @@
+/// \file test_scene.cpp
+/// \brief The scene file: the paper's scenes parse to the paper's numbers;
+///        each kind of bad input gives an error naming file, key and range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "impact/scene/scene.hpp"
+
+using impact::scene::SceneError;
+
+namespace {
+
+const std::string kMinimal = R"(
+[geometry]
+h0 = 0.5
+v0 = 10.0
+L = 4.0
+[fluid]
+rho0 = 1000.0
+c0 = 1400.0
+[run]
+end_time = 1e-3
+[probes]
+heights = [0.01, 0.25]
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)impact::scene::parse(text, "bad.toml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Scene, PaperScenesParse) {
+  for (const char* c : {"1400", "700"}) {
+    const auto s = impact::scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c" + c + ".toml");
+    EXPECT_EQ(s.name, std::string("impact-c") + c);
+    EXPECT_DOUBLE_EQ(s.geometry.h0, 0.5);
+    EXPECT_DOUBLE_EQ(s.geometry.v0, 10.);
+    EXPECT_DOUBLE_EQ(s.geometry.L, 4.);
+    EXPECT_DOUBLE_EQ(s.fluid.c0, std::stod(c));
+    EXPECT_DOUBLE_EQ(s.p_J(), 1000. * std::stod(c) * 10.);
+    EXPECT_DOUBLE_EQ(s.h(), 1.3 * 0.005);
+    // The paper's particle count: about 79,000 at d0 = 0.005.
+    EXPECT_EQ(s.fluid_nx() * s.fluid_ny(), 80000);
+    // 2h = 2.6 d0 needs three layers of boundary particles.
+    EXPECT_EQ(s.boundary_layers(), 3);
+    EXPECT_NEAR(s.sph.lj_D, 5. * 9.81 * 0.5, 1e-9);
+    EXPECT_FALSE(s.probes.heights.empty());
+    EXPECT_LE(s.probes.interval, 1e-5);
+  }
+}
+
+TEST(Scene, DefaultsAndDerived) {
+  const auto s = impact::scene::parse(kMinimal, "min.toml");
+  EXPECT_EQ(s.sph.boundary, impact::scene::Boundary::adami);
+  EXPECT_FALSE(s.physics.gravity);  // only what the scene asks for
+  EXPECT_NEAR(s.acoustic_time(), 0.5 / 1400., 1e-15);
+  EXPECT_NEAR(s.froude(), 10. / std::sqrt(9.81 * 0.5), 1e-12);
+  EXPECT_NEAR(s.foam_dt(), 0.3 * 0.01 / 1400., 1e-15);
+}
+
+TEST(Scene, UnknownKeyIsNamed) {
+  const auto e = error_of(replace(kMinimal, "c0 = 1400.0", "c0 = 1400.0\nsound = 3"));
+  EXPECT_NE(e.find("bad.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("[fluid] sound"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+}
+
+TEST(Scene, UnknownTableIsNamed) {
+  const auto e = error_of(kMinimal + "[solver]\nx = 1\n");
+  EXPECT_NE(e.find("[solver]"), std::string::npos) << e;
+}
+
+TEST(Scene, MissingKeyIsNamed) {
+  const auto e = error_of(replace(kMinimal, "v0 = 10.0\n", ""));
+  EXPECT_NE(e.find("[geometry] v0"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+}
+
+TEST(Scene, OutOfRangeNamesValueAndRange) {
+  const auto e = error_of(replace(kMinimal, "h0 = 0.5", "h0 = -0.5"));
+  EXPECT_NE(e.find("[geometry] h0 = -0.5"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed"), std::string::npos) << e;
+  const auto e2 = error_of(kMinimal + "[sph]\ncfl = 2.0\n");
+  EXPECT_NE(e2.find("[sph] cfl = 2"), std::string::npos) << e2;
+  const auto e3 = error_of(replace(kMinimal, "c0 = 1400.0", "c0 = 20.0"));
+  EXPECT_NE(e3.find("[fluid] c0 = 20"), std::string::npos) << e3;  // not weakly compressible
+}
+
+TEST(Scene, WrongTypeIsNamed) {
+  const auto e = error_of(replace(kMinimal, "L = 4.0", "L = \"four\""));
+  EXPECT_NE(e.find("[geometry] L"), std::string::npos) << e;
+  EXPECT_NE(e.find("number"), std::string::npos) << e;
+  const auto e2 = error_of(kMinimal + "[sph]\nboundary = \"mirror\"\n");
+  EXPECT_NE(e2.find("[sph] boundary"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("\"paper\""), std::string::npos) << e2;
+}
+
+TEST(Scene, LatticeMustFit) {
+  const auto e = error_of(kMinimal + "[sph]\nd0 = 0.003\n");
+  EXPECT_NE(e.find("whole multiple"), std::string::npos) << e;
+}
+
+TEST(Scene, SyntaxErrorHasLine) {
+  const auto e = error_of("[geometry]\nh0 = = 1\n");
+  EXPECT_NE(e.find("bad.toml:2"), std::string::npos) << e;
+}
+
+TEST(Scene, MissingFile) {
+  try {
+    (void)impact::scene::load("/nonexistent/scene.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.toml"), std::string::npos);
+  }
+}
+
+TEST(Scene, ProbesAndTimesChecked) {
+  EXPECT_NE(error_of(replace(kMinimal, "heights = [0.01, 0.25]", "heights = []")).find("[probes] heights"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[foam]\nsolver = \"simpleFoam\"\n").find("[foam] solver"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kMinimal, "end_time = 1e-3", "end_time = 1e-3\nsnapshot_times = [2e-3]"))
+                .find("[run] snapshot_times"),
+            std::string::npos);
+}
+
+TEST(Scene, OverridesApplyAndAreRecorded) {
+  const std::string t = impact::scene::apply_overrides(kMinimal, "min.toml",
+                                                       {"sph.d0=0.01", "sph.boundary=\"paper\""});
+  const auto s = impact::scene::parse(t, "min.toml");
+  EXPECT_DOUBLE_EQ(s.sph.d0, 0.01);
+  EXPECT_EQ(s.sph.boundary, impact::scene::Boundary::paper);
+  EXPECT_NE(s.text.find("overrides"), std::string::npos);
+  EXPECT_THROW((void)impact::scene::apply_overrides(kMinimal, "min.toml", {"d0=1"}), SceneError);
+}

@@ -1,0 +1,309 @@
+/// \file test_sph_physics.cpp
+/// \brief The SPH solver against physics: momentum conservation, the
+///        hydrostatic tank, the 1D water hammer (Joukowsky), and the paper's
+///        scene at coarse resolution; the run file read back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "impact/h5/h5.hpp"
+
+#include "impact/compare/record.hpp"
+#include "impact/compare/reference.hpp"
+#include "impact/scene/scene.hpp"
+#include "impact/sph/geometry.hpp"
+#include "impact/sph/run.hpp"
+#include "impact/sph/solver.hpp"
+
+using namespace impact;
+using namespace impact::sph;
+
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("impact-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+scene::Scene paper_scene(const std::vector<std::string>& overrides) {
+  const std::string path = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return scene::parse(scene::apply_overrides(ss.str(), path, overrides), path, "impact-c1400");
+}
+
+const char* name_of(scene::Boundary b) { return scene::to_string(b); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// An isolated patch with random velocities and densities, every term on:
+// the symmetric pair forces conserve total momentum to round-off.
+TEST(Conservation, IsolatedPatchKeepsMomentum) {
+  SolverConfig c;
+  c.d0 = 0.01;
+  c.h = 0.013;
+  c.c0 = 50.;
+  c.density_diffusion = true;
+  c.viscosity = true;
+  c.nu = 1e-4;
+  c.front = scene::Front::riemann;
+  const Tait eos(c.rho0, c.c0, c.gamma);
+  Particles P;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> du(-1., 1.), dx(-0.1, 0.1);
+  for (int i = 0; i < 24; ++i)
+    for (int j = 0; j < 24; ++j) {
+      const double rho = eos.density(2e3 * du(rng));
+      P.add(Kind::fluid, (i + 0.5 + dx(rng)) * c.d0, (j + 0.5 + dx(rng)) * c.d0, du(rng), du(rng),
+            rho, rho * c.d0 * c.d0);
+    }
+  Solver S(c, P);
+  const Vec2 m0 = S.momentum();
+  double scale = 0.;
+  for (std::size_t i = 0; i < S.particles().size(); ++i) {
+    scale += S.particles().mass[i] * std::hypot(S.particles().u[i], S.particles().v[i]);
+  }
+  for (int k = 0; k < 100; ++k) S.step(1.);
+  const Vec2 m1 = S.momentum();
+  EXPECT_GT(S.steps(), 99);
+  EXPECT_LT((m1 - m0).norm() / scale, 1e-13) << "dP = " << (m1 - m0).transpose();
+  // The patch did evolve (the test is not vacuous).
+  double moved = 0.;
+  for (std::size_t i = 0; i < S.particles().size(); ++i) moved += std::abs(S.particles().p[i]);
+  EXPECT_GT(moved, 0.);
+}
+
+// ---------------------------------------------------------------------------
+// Hydrostatic tank at rest, low c0: after 0.5 s the bed pressure is rho g H
+// and no particle has left.
+class HydrostaticTank : public ::testing::TestWithParam<scene::Boundary> {};
+
+TEST_P(HydrostaticTank, BedPressureAfterHalfASecond) {
+  const double H = 0.4, Wd = 0.4, d0 = 0.01, g = 9.81, rho0 = 1000.;
+  SolverConfig c;
+  c.d0 = d0;
+  c.h = 1.3 * d0;
+  c.c0 = 28.;  // 14 sqrt(g H)
+  c.g = g;
+  c.gravity = true;
+  c.density_diffusion = true;
+  c.diffusion_hydrostatic = true;  // the plain Molteni-Colagrossi term drifts at rest (see README)
+  c.viscosity = true;
+  c.lennard_jones = true;
+  c.lj_D = 5. * g * H;
+  c.boundary = GetParam();
+  const Tait eos(rho0, c.c0, c.gamma);
+  auto hydro = [&](double y) { return y < H ? rho0 * g * (H - y) : 0.; };
+  const double t = 3 * d0;
+  Particles P;
+  add_fluid_block(P, 0., Wd, 0., H, d0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::bed, 0., Wd, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  add_boundary_block(P, Kind::wall, -t, 0., -t, 0., d0, rho0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, Wd, Wd + t, -t, 0., d0, rho0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, -t, 0., 0., 1.5 * H, d0, rho0, 1., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, Wd, Wd + t, 0., 1.5 * H, d0, rho0, -1., 0., eos, hydro);
+  Solver S(c, P);
+  // Bed pressure: the deepest row (y < d0) across the middle half of the tank,
+  // averaged over 0.25-0.5 s: the column, started from the exact hydrostatic
+  // state rather than the discrete one, rings at its acoustic period 4 H / c0
+  // (0.057 s) with almost no damping (nu = 1e-6).
+  double sum = 0., mid = 0., bed_layer = 0.;
+  int n = 0, nmid = 0, nbed = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double ts = 0.25 + 0.0025 * k;
+    while (S.time() < ts) S.step(ts);
+    mid += S.probe(0.5 * Wd, 0.5 * H).p;
+    ++nmid;
+    const auto& Q = S.particles();
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+      if (Q.x[i] < 0.25 * Wd || Q.x[i] > 0.75 * Wd) continue;
+      if (Q.kind[i] == Kind::fluid && Q.y[i] < d0) {
+        sum += Q.p[i];
+        ++n;
+      }
+      if (Q.kind[i] == Kind::bed && Q.y[i] > -d0) {
+        bed_layer += Q.p[i];
+        ++nbed;
+      }
+    }
+  }
+  const auto& Q = S.particles();
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    if (Q.kind[i] != Kind::fluid) continue;
+    EXPECT_GT(Q.x[i], 0.) << "left the tank";
+    EXPECT_LT(Q.x[i], Wd) << "left the tank";
+    EXPECT_GT(Q.y[i], 0.) << "through the bed";
+    EXPECT_LT(Q.y[i], 1.1 * H) << "jumped";
+  }
+  ASSERT_GT(n, 100);
+  const double pbed = sum / n;
+  const double rgh = rho0 * g * H;
+  // The pressure the bed's first particle layer (y = -d0/2) carries.
+  std::printf("%s: fluid row %.4f, bed layer %.4f of the hydrostatic value\n", name_of(GetParam()),
+              pbed / (rho0 * g * (H - 0.5 * d0)), bed_layer / nbed / (rho0 * g * (H + 0.5 * d0)));
+  if (GetParam() == scene::Boundary::adami) {
+    EXPECT_NEAR(pbed / rgh, 1., 0.02) << "bed " << pbed << " Pa vs rho g H " << rgh;
+    EXPECT_NEAR(pbed / (rho0 * g * (H - 0.5 * d0)), 1., 0.02);
+    EXPECT_NEAR(bed_layer / nbed / (rho0 * g * (H + 0.5 * d0)), 1., 0.02);
+  }
+  // The paper's boundary is not held to the bed reading: its boundary
+  // particles lose density slowly at rest (measured: the bed layer at 0.94 of
+  // hydrostatic after 0.5 s, 0.92 with the Lennard-Jones force carrying part of
+  // the weight); the printed line above tracks it.
+  // the probe interpolation reads the same field at mid-depth
+  EXPECT_NEAR(mid / nmid / (rho0 * g * 0.5 * H), 1., 0.02) << name_of(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Boundaries, HydrostaticTank,
+                         ::testing::Values(scene::Boundary::paper, scene::Boundary::adami),
+                         [](const auto& p) { return std::string(name_of(p.param)); });
+
+// ---------------------------------------------------------------------------
+// 1D water hammer, no free surface (periodic in y): the wall pressure holds
+// rho0 c0 v0 until the relief from the free back end returns at 2 L / c0.
+class WaterHammer : public ::testing::TestWithParam<scene::Boundary> {};
+
+TEST_P(WaterHammer, PlateauIsJoukowsky) {
+  const double Lw = 0.5, Hy = 0.1, d0 = 0.005, rho0 = 1000., c0 = 100., v0 = 0.2;
+  SolverConfig c;
+  c.d0 = d0;
+  c.h = 1.3 * d0;
+  c.c0 = c0;
+  c.density_diffusion = true;
+  c.boundary = GetParam();
+  c.periodic = {true, 0., Hy};
+  const Tait eos(rho0, c0, c.gamma);
+  auto zero = [](double) { return 0.; };
+  Particles P;
+  add_fluid_block(P, 0., Lw, 0., Hy, d0, v0, 0., eos, zero);
+  add_boundary_block(P, Kind::wall, Lw, Lw + 3 * d0, 0., Hy, d0, rho0, -1., 0., eos, zero);
+  Solver S(c, P);
+  const double pJ = compare::joukowsky(rho0, c0, v0);
+  const double T = 2. * Lw / c0;
+  double sum = 0., worst = 0.;
+  int n = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double ts = k * 0.01 * T;
+    while (S.time() < ts) S.step(ts);
+    if (ts < 0.1 * T || ts > 0.9 * T) continue;
+    const ProbeReading r = S.probe(Lw, 0.5 * Hy);
+    sum += r.p;
+    worst = std::max(worst, std::abs(r.p / pJ - 1.));
+    ++n;
+  }
+  const double plateau = sum / n;
+  const double tait = compare::tait_stopping_shock(rho0, c0, v0, c.gamma).p;
+  EXPECT_NEAR(plateau / pJ, 1., 0.02) << name_of(GetParam());
+  EXPECT_NEAR(plateau / tait, 1., 0.02) << name_of(GetParam());
+  EXPECT_LT(worst, 0.05) << name_of(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Boundaries, WaterHammer,
+                         ::testing::Values(scene::Boundary::paper, scene::Boundary::adami),
+                         [](const auto& p) { return std::string(name_of(p.param)); });
+
+// ---------------------------------------------------------------------------
+// The paper's scene at d0 = 0.02 m to 5e-4 s: field peak within 10 % of p_J;
+// the run file holds what the run saw.
+TEST(PaperScene, CoarseFieldPeakNearJoukowsky) {
+  const auto s = paper_scene({"sph.d0=0.02", "run.end_time=5e-4", "run.snapshot_times=[3e-4, 5e-4]"});
+  const auto dir = temp_dir("paper");
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = false;
+  const RunSummary sum = run(s, opt);
+  const compare::Record r = compare::read_sph(sum.file);
+  const double pJ = s.p_J();
+  for (double ts : {3e-4, 5e-4}) {
+    const double p = compare::at(r.t, r.p_max, ts);
+    EXPECT_NEAR(p / pJ, 1., 0.10) << "ST " << ts;
+  }
+  ASSERT_EQ(r.snapshots.size(), 2u);
+  EXPECT_NEAR(r.snapshots[0].t, 3e-4, 1e-15);
+  EXPECT_EQ(r.heights, s.probes.heights);
+  EXPECT_EQ(r.probe.size(), s.probes.heights.size());
+  // One sample per interval, from t = 0 to the end.
+  EXPECT_EQ(r.t.size(), static_cast<std::size_t>(std::lround(5e-4 / s.probes.interval)) + 1);
+  EXPECT_TRUE(std::filesystem::exists(sum.xdmf));
+  std::filesystem::remove_all(dir);
+}
+
+// Where the probes sit across the wall: on the face (the default) or 1.5 h
+// inside the water, as DualSPHysics' MeasureTool does. Over the plateau both
+// read the acoustic series; this measures the difference.
+TEST(PaperScene, ProbePositionAcrossTheWallChangesTheBedReadingLittle) {
+  const double d0 = 0.01;
+  const auto face = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]"});
+  const auto inside = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]",
+                                   "probes.x_offset=" + std::to_string(1.5 * 1.3 * d0)});
+  const auto dir = temp_dir("probes");
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = false;
+  const auto rf = compare::read_sph(run(face, opt).file);
+  std::filesystem::rename(dir / "impact-c1400.h5", dir / "face.h5");
+  const auto ri = compare::read_sph(run(inside, opt).file);
+  const double pJ = face.p_J(), tA = face.acoustic_time();
+  auto ac = [&](double t) { return compare::acoustic_wall_pressure(0.01, t, 0.5, 1400., pJ); };
+  const auto ef = compare::window_error(rf.t, rf.probe[0], ac, 0.1 * tA, 0.9 * tA, pJ);
+  const auto ei = compare::window_error(ri.t, ri.probe[0], ac, 0.1 * tA, 0.9 * tA, pJ);
+  std::printf("bed probe plateau RMS vs acoustic series: face %.2f %%, 1.5 h inside %.2f %% of p_J\n",
+              100. * ef.rms_rel, 100. * ei.rms_rel);
+  EXPECT_LT(ef.rms_rel, 0.06);
+  EXPECT_LT(ei.rms_rel, 0.06);
+  // The choice matters less than the discretisation error of either reading.
+  const auto diff = compare::window_error(
+      rf.t, rf.probe[0], [&](double t) { return compare::at(ri.t, ri.probe[0], t); }, 0.1 * tA,
+      0.9 * tA, pJ);
+  std::printf("face minus inside: RMS %.2f %%, peak %.2f %% of p_J\n", 100. * diff.rms_rel,
+              100. * diff.peak_rel);
+  EXPECT_LT(diff.rms_rel, std::max(ef.rms_rel, ei.rms_rel));
+  std::filesystem::remove_all(dir);
+}
+
+// An interrupted run (killed mid-way) leaves a readable file with what it
+// finished, marked incomplete, which the reader refuses as a result.
+TEST(RunFile, InterruptedRunIsReadableAndMarkedIncomplete) {
+  const auto dir = temp_dir("killed");
+  const std::string scene = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
+  const std::string out = dir.string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(IMPACT_SPH_BIN, IMPACT_SPH_BIN, "run", scene.c_str(), "--out", out.c_str(), "--quiet",
+          "--set", "sph.d0=0.01", "--set", "sph.threads=1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto file = dir / "impact-c1400.h5";
+  // Wait until some samples are on disk, then kill it hard.
+  for (int k = 0; k < 200; ++k) {
+    usleep(50000);
+    if (std::filesystem::exists(file) && std::filesystem::file_size(file) > 200000) break;
+  }
+  usleep(300000);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be interrupted";
+  const h5::File f = h5::File::open_read(file);
+  EXPECT_EQ(h5::read_attr_int(f.id(), "complete"), 0);
+  EXPECT_EQ(h5::read_attr_string(f.id(), "status"), "running");
+  const auto t = h5::read(f.id(), "series/t");
+  EXPECT_GT(t.size(), 2u);
+  std::vector<hsize_t> dims;
+  const auto pp = h5::read(f.id(), "series/probe_p", &dims);
+  EXPECT_EQ(dims.at(0), t.size());
+  EXPECT_THROW((void)compare::read_sph(file), compare::ReadError);
+  std::filesystem::remove_all(dir);
+}
