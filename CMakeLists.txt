@@ -40,5 +40,5 @@ endif()
 
 if(IMPACT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  #add_subdirectory(bench)
+  add_subdirectory(bench)
 endif()

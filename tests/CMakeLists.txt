@@ -30,3 +30,4 @@ add_test(NAME sph_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DSPH=$<TARGET_FILE:sph> -DSRC=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_cli.cmake)
 set_tests_properties(sph_cli_bad_input PROPERTIES LABELS unit)
+add_subdirectory(foam)

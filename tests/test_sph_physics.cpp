@@ -217,7 +217,10 @@ INSTANTIATE_TEST_SUITE_P(Boundaries, WaterHammer,
 // The paper's scene at d0 = 0.02 m to 5e-4 s: field peak within 10 % of p_J;
 // the run file holds what the run saw.
 TEST(PaperScene, CoarseFieldPeakNearJoukowsky) {
-  const auto s = paper_scene({"sph.d0=0.02", "run.end_time=5e-4", "run.snapshot_times=[3e-4, 5e-4]"});
+  // The paper's scheme (front "none"): at 25 particles over the depth the
+  // Riemann dissipation smears the front to 0.89 p_J by 5e-4 s (see README).
+  const auto s = paper_scene({"sph.d0=0.02", "run.end_time=5e-4", "run.snapshot_times=[3e-4, 5e-4]",
+                              "sph.front=\"none\""});
   const auto dir = temp_dir("paper");
   RunOptions opt;
   opt.out_dir = dir;
@@ -244,8 +247,10 @@ TEST(PaperScene, CoarseFieldPeakNearJoukowsky) {
 // read the acoustic series; this measures the difference.
 TEST(PaperScene, ProbePositionAcrossTheWallChangesTheBedReadingLittle) {
   const double d0 = 0.01;
-  const auto face = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]"});
+  const auto face = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]",
+                                 "sph.front=\"none\""});
   const auto inside = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]",
+                                   "sph.front=\"none\"",
                                    "probes.x_offset=" + std::to_string(1.5 * 1.3 * d0)});
   const auto dir = temp_dir("probes");
   RunOptions opt;

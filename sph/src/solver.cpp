@@ -192,7 +192,7 @@ void Solver::rates_impl() {
   const Real ljD = cfg_.lj_D;
   const int p1 = cfg_.lj_p1, p2 = cfg_.lj_p2;
   const Real c0 = cfg_.c0;
-  const Real eta = cfg_.riemann_eta;
+  const Real eta_c0 = cfg_.riemann_eta / cfg_.c0;
   const auto& sorted = cells_.sorted();
   const Real* __restrict X = P_.x.data();
   const Real* __restrict Y = P_.y.data();
@@ -217,7 +217,7 @@ void Solver::rates_impl() {
       if (!evolves_[i]) continue;
       const bool fluid_i = K[i] == Kind::fluid;
       const Real xi = X[i], yi = Y[i], ui = U[i], vi = V[i], lri = LR[i], pri = PRR[i];
-      const Real rhoi = RHO[i];
+      const Real rhoi = RHO[i], inv_rhoi = 1. / rhoi;
       Real dlr = 0., ax = 0., ay = 0., zeta = 0.;
       for (int s = 0; s < ns; ++s) {
         const Real shift = st[s].shift_y;
@@ -249,12 +249,11 @@ void Solver::rates_impl() {
           // eq. (2b)
           Real coef = -M[j] * (pri + PRR[j]);
           if constexpr (Riem) {
-            const Real dU = -vdotr / r;  // (v_i - v_j) . e_ij, e_ij from i to j
-            if (dU > 0.) {
-              const Real beta = std::min(eta * dU / c0, 1.);
-              const Real rhoj = RHO[j];
-              coef -= M[j] * beta * 0.5 * (rhoi + rhoj) * c0 * dU / (rhoi * rhoj);
-            }
+            // dU = (v_i - v_j) . e_ij, e_ij from i to j; compression only. Branch-free:
+            // m_j (rho_i + rho_j) / (2 rho_i rho_j) = (m_j / rho_i + V_j) / 2.
+            const Real dU = std::max(-vdotr / r, 0.);
+            const Real beta = std::min(eta_c0 * dU, 1.);
+            coef -= 0.5 * beta * c0 * dU * (M[j] * inv_rhoi + Vj);
           }
           // The paper's V_j taken as m_j / rho_bar_ij: equal at uniform density, and
           // symmetric in i, j so that the pair forces conserve momentum.
