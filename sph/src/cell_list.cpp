@@ -76,33 +76,18 @@ int CellList::cell_of(Real px, Real py) const noexcept {
 }
 
 int CellList::stencil(int c, std::array<CellRef, 9>& out) const noexcept {
-  const int ix = c % ncx_;
-  const int iy = c / ncx_;
-  int n = 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    int jy = iy + dy;
-    Real shift = 0.;
-    if (per_.y) {
-      if (jy < 0) { jy += ncy_; shift = -per_.period(); }
-      else if (jy >= ncy_) { jy -= ncy_; shift = per_.period(); }
-    } else if (jy < 0 || jy >= ncy_) {
-      continue;
-    }
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int jx = ix + dx;
-      if (jx < 0 || jx >= ncx_) continue;
-      out[n++] = {jy * ncx_ + jx, shift};
-    }
-  }
-  return n;
+  return stencil_ij(c % ncx_, c / ncx_, out);
 }
 
 int CellList::stencil_at(Real px, Real py, std::array<CellRef, 9>& out) const noexcept {
-  if (per_.y) py = wrap(py, per_);
-  const int ix = static_cast<int>(std::floor((px - x0_) / sx_));
-  const int iy = static_cast<int>(std::floor((py - y0_) / sy_));
-  int n = 0;
   if (ncx_ == 0) return 0;
+  if (per_.y) py = wrap(py, per_);
+  return stencil_ij(static_cast<int>(std::floor((px - x0_) / sx_)),
+                    static_cast<int>(std::floor((py - y0_) / sy_)), out);
+}
+
+int CellList::stencil_ij(int ix, int iy, std::array<CellRef, 9>& out) const noexcept {
+  int n = 0;
   for (int dy = -1; dy <= 1; ++dy) {
     int jy = iy + dy;
     Real shift = 0.;

@@ -70,6 +70,9 @@ class CellList {
   }
 
  private:
+  /// Cells around (ix, iy); (ix, iy) may lie outside the grid.
+  int stencil_ij(int ix, int iy, std::array<CellRef, 9>& out) const noexcept;
+
   Real x0_ = 0., y0_ = 0., sx_ = 1., sy_ = 1.;
   int ncx_ = 0, ncy_ = 0;
   Periodicity per_;
