@@ -15,16 +15,10 @@
 namespace {
 
 impact::scene::Scene scene_at(double d0, int threads, const std::string& front) {
-  const std::string path = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return impact::scene::parse(
-      impact::scene::apply_overrides(ss.str(), path,
-                                     {"sph.d0=" + std::to_string(d0),
-                                      "sph.threads=" + std::to_string(threads),
-                                      "sph.front=\"" + front + "\""}),
-      path, "bench");
+  return impact::scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml",
+                             {"sph.d0=" + std::to_string(d0), "sph.threads=" + std::to_string(threads),
+                              "sph.front=\"" + front + "\""},
+                             "bench");
 }
 
 void run(benchmark::State& st, const std::string& front) {

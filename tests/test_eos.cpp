@@ -9,6 +9,17 @@
 
 using namespace impact::sph;
 
+namespace {
+/// A bare solver set-up (no optional terms) for two-particle rate checks.
+SolverConfig pair_config() {
+  SolverConfig c;
+  c.d0 = 0.01;
+  c.h = 0.013;
+  c.c0 = 100.;
+  return c;
+}
+}  // namespace
+
 TEST(Eos, RoundTrip) {
   const Tait e(1000., 1400., 7.);
   for (double p : {-1e6, 0., 9.81e3, 1.4e7, 5e7}) {
@@ -34,10 +45,7 @@ TEST(Eos, ElasticEnergyIsIntegralOfPOverRhoSquared) {
 
 TEST(Continuity, CompressionRaisesDensity) {
   // Two fluid particles approaching each other: d(log rho)/dt > 0 for both.
-  SolverConfig c;
-  c.d0 = 0.01;
-  c.h = 0.013;
-  c.c0 = 100.;
+  SolverConfig c = pair_config();
   Particles P;
   P.add(Kind::fluid, 0.0, 0., +1., 0., 1000., 0.1);
   P.add(Kind::fluid, 0.01, 0., -1., 0., 1000., 0.1);
@@ -54,10 +62,7 @@ TEST(Continuity, CompressionRaisesDensity) {
 }
 
 TEST(Momentum, PressurePushesApartAndViscosityDissipates) {
-  SolverConfig c;
-  c.d0 = 0.01;
-  c.h = 0.013;
-  c.c0 = 100.;
+  SolverConfig c = pair_config();
   // Compressed pair at rest: repel.
   Particles P;
   P.add(Kind::fluid, 0.0, 0., 0., 0., 1010., 0.1);

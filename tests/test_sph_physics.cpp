@@ -35,11 +35,7 @@ std::filesystem::path temp_dir(const std::string& name) {
 }
 
 scene::Scene paper_scene(const std::vector<std::string>& overrides) {
-  const std::string path = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return scene::parse(scene::apply_overrides(ss.str(), path, overrides), path, "impact-c1400");
+  return scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml", overrides);
 }
 
 const char* name_of(scene::Boundary b) { return scene::to_string(b); }

@@ -23,14 +23,6 @@ void usage(std::FILE* f) {
                "step without changing the scene; --set overrides a scene key.\n");
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw impact::scene::SceneError(path + ": cannot open scene file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 double positive(const std::string& opt, const std::string& v) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
@@ -87,9 +79,7 @@ int main(int argc, char** argv) {
   }
   // Stage 2: scene, settings, output.
   try {
-    std::string text = read_text(scene_path);
-    if (!overrides.empty()) text = scene::apply_overrides(text, scene_path, overrides);
-    const scene::Scene s = scene::parse(text, scene_path, stem(scene_path));
+    const scene::Scene s = scene::load(scene_path, overrides, stem(scene_path));
     const std::string dict = foam::case_settings(s, opt);
     if (out.empty()) {
       std::fputs(dict.c_str(), stdout);

@@ -327,12 +327,14 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
   return s;
 }
 
-Scene load(const std::filesystem::path& path) {
+Scene load(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+           const std::string& name) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path.string() + ": cannot open scene file");
   std::ostringstream os;
   os << in.rdbuf();
-  return parse(os.str(), path.string(), path.stem().string());
+  return parse(apply_overrides(os.str(), path.string(), overrides), path.string(),
+               name.empty() ? path.stem().string() : name);
 }
 
 }  // namespace impact::scene

@@ -2,9 +2,8 @@
 /// \brief `sph run SCENE [--out DIR] [--end T] [--set table.key=value]...`
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <exception>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,14 +21,6 @@ void usage(std::FILE* f) {
                "Runs the scene with the weakly compressible SPH solver and writes\n"
                "DIR/NAME.h5 (NAME defaults to the scene file's stem) and DIR/NAME.xmf.\n"
                "--set overrides one scene key, e.g. --set sph.d0=0.01 --set sph.boundary='\"paper\"'.\n");
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw impact::scene::SceneError(path + ": cannot open scene file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 }  // namespace
@@ -87,9 +78,7 @@ int main(int argc, char** argv) {
   }
   try {
     // Stage 2: scene.
-    const std::string text = scene::apply_overrides(read_file(scene_path), scene_path, overrides);
-    if (name.empty()) name = std::filesystem::path(scene_path).stem().string();
-    const scene::Scene s = scene::parse(text, scene_path, name);
+    const scene::Scene s = scene::load(scene_path, overrides, name);
     std::fprintf(stderr,
                  "sph %s: %d x %d fluid particles, d0 %.4g m, c0 %.0f m/s, boundary %s, front %s, "
                  "to ST %.3g s\n",

@@ -88,7 +88,8 @@ class RunWriter {
     file_.flush();
   }
 
-  void sample(const Solver& S) {
+  /// Append one sample of every series; returns the field peak it recorded.
+  FieldPeak sample(const Solver& S) {
     const FieldPeak f = S.field_peak();
     const Energy e = S.energy();
     const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
@@ -107,6 +108,7 @@ class RunWriter {
     probe_p_.append(row_p_.data());
     probe_w_.append(row_w_.data());
     file_.flush();
+    return f;
   }
 
   void snapshot(const Solver& S) {
@@ -242,8 +244,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
 
   auto observe = [&] {
     if (S.time() + tol >= static_cast<double>(k_sample) * dts) {
-      out.sample(S);
-      const FieldPeak f = S.field_peak();
+      const FieldPeak f = out.sample(S);
       if (f.p > sum.peak.p) {
         sum.peak = f;
         sum.peak_time = S.time();

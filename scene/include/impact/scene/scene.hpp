@@ -132,8 +132,12 @@ struct Scene {
   [[nodiscard]] double foam_dt() const noexcept;
 };
 
-/// \brief Read and validate a scene file. Throws SceneError.
-[[nodiscard]] Scene load(const std::filesystem::path& path);
+/// \brief Read and validate a scene file, after applying "table.key=value"
+///        overrides (see apply_overrides). The scene is named `name`, or the
+///        file's stem when empty. Throws SceneError.
+[[nodiscard]] Scene load(const std::filesystem::path& path,
+                         const std::vector<std::string>& overrides = {},
+                         const std::string& name = "");
 
 /// \brief Validate scene text; `source` names it in error messages. Throws SceneError.
 [[nodiscard]] Scene parse(const std::string& text, const std::string& source,
