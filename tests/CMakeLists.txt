@@ -25,6 +25,11 @@ gtest_discover_tests(test_sph_physics PROPERTIES LABELS physics TIMEOUT 600
   ENVIRONMENT OMP_NUM_THREADS=1
   DISCOVERY_TIMEOUT 60)
 
+add_executable(test_compare_tables test_compare_tables.cpp)
+target_link_libraries(test_compare_tables PRIVATE impact::compare impact::scene GTest::gtest_main impact::warnings)
+target_compile_definitions(test_compare_tables PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_compare_tables PROPERTIES LABELS unit)
+
 # The sph command on bad input.
 add_test(NAME sph_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DSPH=$<TARGET_FILE:sph> -DSRC=${PROJECT_SOURCE_DIR}

@@ -2,6 +2,7 @@
 #include "impact/compare/record.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "impact/h5/h5.hpp"
@@ -21,9 +22,10 @@ Record read_sph(const std::filesystem::path& file) {
     }
     r.ct_s = h5::read_attr_double(root, "ct_s");
     r.steps = h5::read_attr_int(root, "steps");
-    r.settings = "SPH d0 = " + std::to_string(h5::read_attr_double(root, "d0")) +
-                 " m, boundary " + h5::read_attr_string(root, "boundary") + ", front " +
-                 h5::read_attr_string(root, "front");
+    char d0[32];
+    std::snprintf(d0, sizeof d0, "%g", h5::read_attr_double(root, "d0"));
+    r.settings = std::string("weakly-compressible SPH, d0 = ") + d0 + " m, boundary " +
+                 h5::read_attr_string(root, "boundary") + ", front " + h5::read_attr_string(root, "front");
     r.heights = h5::read(root, "probes/heights");
     r.t = h5::read(root, "series/t");
     r.p_max = h5::read(root, "series/p_max");
@@ -77,7 +79,9 @@ WindowError window_error(const std::vector<double>& t, const std::vector<double>
   double s2 = 0.;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < t0 || t[i] > t1 || !std::isfinite(f[i])) continue;
-    const double d = f[i] - ref(t[i]);
+    const double r = ref(t[i]);
+    if (!std::isfinite(r)) continue;  // the reference does not cover this time
+    const double d = f[i] - r;
     s2 += d * d;
     e.peak_rel = std::max(e.peak_rel, std::abs(d) / scale);
     ++e.samples;

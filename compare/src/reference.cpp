@@ -33,26 +33,35 @@ TaitShock tait_stopping_shock(double rho0, double c0, double v0, double gamma) {
 }
 
 double acoustic_wall_pressure(double y, double t, double h0, double c0, double pJ) {
-  if (y >= h0) return 0.;
+  return acoustic_wall_pressure(std::vector<double>{y}, t, h0, c0, pJ).front();
+}
+
+std::vector<double> acoustic_wall_pressure(const std::vector<double>& ys, double t, double h0,
+                                           double c0, double pJ) {
+  std::vector<double> p(ys.size(), 0.);
   const double pi = std::numbers::pi;
-  if (t <= 0.) return pJ;  // the series sums to 1 on 0 <= y < h0
+  if (t <= 0.) {  // the series sums to 1 on 0 <= y < h0
+    for (std::size_t k = 0; k < ys.size(); ++k) p[k] = ys[k] < h0 ? pJ : 0.;
+    return p;
+  }
   // The terms decay like n^-3/2 with an oscillating sign; averaging the partial
   // sums over the second half of the range cancels the oscillating tail.
   const double tau = c0 * t / h0;
   const int N = static_cast<int>(std::clamp(400. / tau, 4000., 400000.));
-  double S = 0., mean = 0.;
+  std::vector<double> S(ys.size(), 0.), mean(ys.size(), 0.);
   int count = 0;
   for (int n = 0; n < N; ++n) {
     const double m = (n + 0.5) * pi;
     const double k = m / h0;
-    const double a = ((n % 2) ? -2. : 2.) / m;
-    S += a * std::cos(k * y) * std::cyl_bessel_j(0., k * c0 * t);
-    if (n >= N / 2) {
-      mean += S;
-      ++count;
+    const double aJ = ((n % 2) ? -2. : 2.) / m * std::cyl_bessel_j(0., k * c0 * t);
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+      S[j] += aJ * std::cos(k * ys[j]);
+      if (n >= N / 2) mean[j] += S[j];
     }
+    if (n >= N / 2) ++count;
   }
-  return pJ * mean / count;
+  for (std::size_t j = 0; j < ys.size(); ++j) p[j] = ys[j] < h0 ? pJ * mean[j] / count : 0.;
+  return p;
 }
 
 double pressure_impulse(double y, double h0, double rho0, double v0) {

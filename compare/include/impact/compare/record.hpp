@@ -22,7 +22,8 @@ struct Snapshot {
   double t = 0.;
   std::vector<double> x, y, p;
   std::vector<double> u, v;     ///< empty where the solver does not write them
-  std::vector<unsigned> type;   ///< 0 = water; boundary kinds otherwise
+  std::vector<unsigned> type;   ///< 0 = water; SPH 1 = wall, 2 = bed; OpenFOAM 3 = air (alpha < 0.5)
+  std::vector<double> alpha;    ///< water fraction of each cell (OpenFOAM); empty for SPH
 };
 
 /// \brief A solver run sampled the suite's way (gauge pressure, SI units).
@@ -32,7 +33,9 @@ struct Record {
   std::vector<double> heights;              ///< probe heights [m]
   std::vector<double> t;                    ///< sample times [s]
   std::vector<std::vector<double>> probe;   ///< probe[k][i]: pressure at heights[k], t[i]
-  std::vector<double> p_max, p_max_x, p_max_y, wall_force;
+  std::vector<double> p_max, p_max_x, p_max_y;  ///< field peak (gauge) and where, at t
+  std::vector<double> wall_force;           ///< gauge-pressure force on the wall per width [N/m], at t
+  std::vector<double> water_volume;         ///< water volume per width [m2] at t (OpenFOAM); empty for SPH
   std::vector<Snapshot> snapshots;
   double ct_s = 0.;
   long steps = 0;

@@ -3,6 +3,8 @@
 ///        small function of its own.
 #pragma once
 
+#include <vector>
+
 namespace impact::compare {
 
 /// Joukowsky pressure p_J = rho0 c0 v0 (linear acoustics) [Pa].
@@ -25,6 +27,11 @@ struct TaitShock {
 ///        a_n = 2 (-1)^n / ((n + 1/2) pi). Valid for t < 2 L / c0 (until the
 ///        wave reflected from the back end returns). Summed to about 1e-4 of p_J.
 [[nodiscard]] double acoustic_wall_pressure(double y, double t, double h0, double c0, double pJ);
+/// The same at several heights at once (the Bessel factors are shared).
+[[nodiscard]] std::vector<double> acoustic_wall_pressure(const std::vector<double>& ys, double t,
+                                                         double h0, double c0, double pJ);
+/// Time after which the strip series no longer holds: 2 L / c0 [s].
+[[nodiscard]] inline double acoustic_validity(double L, double c0) noexcept { return 2. * L / c0; }
 
 /// \brief Cooker & Peregrine pressure impulse on the wall (incompressible
 ///        limit): P(y) = rho0 v0 h0 sum_n 2 (-1)^n cos(k_n y) / ((n + 1/2) pi)^2 [Pa s].

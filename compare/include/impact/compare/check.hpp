@@ -1,0 +1,41 @@
+/// \file check.hpp
+/// \brief Regression mode: the tables of a results folder against a
+///        tolerance file (TOML) that states, row by row, how far each solver
+///        may sit from the references and from the other solver.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace impact::compare {
+
+/// One comparison made by `check`.
+struct CheckResult {
+  std::string what;   ///< which row and quantity, in words
+  double value = 0.;  ///< the measured quantity
+  double limit = 0.;  ///< its tolerance
+  bool pass = false;
+};
+
+/// \brief Compare the very_short.csv and wall_agreement.csv of each results
+///        folder against the tolerance file. Tolerance keys (all optional):
+///        [very_short] sph, foam (|rel_err|), sph-foam (|p_sph - p_foam| / p_J at
+///        the same c0 and ST); [wall_agreement.<window>] <pair> = { rms, peak }.
+///        A key with no row to check fails (missing data never passes).
+///        Throws ReadError for a malformed tolerance file or table.
+[[nodiscard]] std::vector<CheckResult> check(const std::filesystem::path& tolerances,
+                                             const std::vector<std::filesystem::path>& dirs);
+
+/// A parsed CSV table: the header's column names and the rows' fields.
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  /// Index of a column; throws ReadError naming the file when absent.
+  [[nodiscard]] std::size_t col(const std::string& name) const;
+  std::string source;
+};
+/// Read a CSV file written by the suite (quoted fields may hold commas).
+[[nodiscard]] Csv read_csv(const std::filesystem::path& file);
+
+}  // namespace impact::compare

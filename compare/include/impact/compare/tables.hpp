@@ -1,0 +1,99 @@
+/// \file tables.hpp
+/// \brief The suite's tables: one scene, its SPH and OpenFOAM runs and the
+///        analytic references, reduced to rows, and written as CSV and Markdown.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "impact/compare/record.hpp"
+#include "impact/scene/scene.hpp"
+
+namespace impact::compare {
+
+/// \brief What the tables are computed from. Either run may be absent; the
+///        acoustic series is sampled on the runs' common time grid.
+struct Inputs {
+  scene::Scene scene;
+  std::string scene_file;
+  std::optional<Record> sph, foam;
+  Record acoustic;  ///< solver "acoustic": the strip series at the probe heights
+
+  /// The records present, SPH first, then OpenFOAM.
+  [[nodiscard]] std::vector<const Record*> runs() const;
+};
+
+/// \brief Gather the inputs: computes the acoustic series at the probe
+///        heights on the time grid of the SPH run (else the OpenFOAM run, else
+///        the scene's probe interval), up to the run's end and 2 L / c0.
+[[nodiscard]] Inputs make_inputs(scene::Scene scene, std::string scene_file,
+                                 std::optional<Record> sph, std::optional<Record> foam);
+
+/// Very-short-term field peak, Table 1 style.
+struct VeryShortRow {
+  std::string solver;  ///< sph, foam, paper-sph, paper-flow3d, analytic
+  double c0 = 0., st = 0., peak_pa = 0., pj_pa = 0., rel_err = 0.;
+  std::optional<double> ct_s;  ///< computing time of the run [s], when known
+};
+
+/// Bed-probe wall pressure of one series against another over a window.
+struct AgreementRow {
+  double c0 = 0.;
+  std::string pair;    ///< "sph-acoustic", "foam-acoustic", "sph-foam"
+  std::string window;  ///< "plateau", "relief", "all"
+  double t0 = 0., t1 = 0.;
+  double rms_rel = 0., peak_rel = 0.;  ///< of the difference, over p_J
+  int samples = 0;
+};
+
+/// Wall pressure impulse at one probe height.
+struct ImpulseRow {
+  double y = 0., window_s = 0.;
+  double cooker_peregrine = 0.;  ///< P(y), the incompressible limit [Pa s]
+  double acoustic = 0.;          ///< the strip series integrated over the window [Pa s]
+  std::optional<double> sph, foam;
+};
+
+/// Short-term peak wall pressure near the still-water level.
+struct ShortTermRow {
+  std::string solver;  ///< sph, foam, paper-sph, paper-flow3d
+  double c0 = 0., st = 0.;
+  std::optional<double> peak_pa, peak_abs_pa, y_m, ct_s;
+  std::string status;  ///< "ok", "not run (...)", or what the paper leaves unsaid
+};
+
+/// Long-term outcome for one Froude number.
+struct LongTermRow {
+  double fr = 0.;
+  std::string regime;  ///< the expected pattern: "jet" or "reflected bore"
+  std::optional<double> runup_m, h1_m, bore_speed_mps, wall_force_npm, ref_force_npm;
+  std::string status;
+};
+
+/// All tables of one scene.
+struct Tables {
+  std::vector<VeryShortRow> very_short;
+  std::vector<AgreementRow> wall_agreement;
+  std::vector<ImpulseRow> impulse;
+  std::vector<ShortTermRow> short_term;
+  std::vector<LongTermRow> long_term;
+};
+
+/// Snapshot times that belong to the very short term (ST <= 10 h0 / c0).
+[[nodiscard]] std::vector<double> very_short_times(const scene::Scene& s);
+
+[[nodiscard]] Tables make_tables(const Inputs& in);
+
+/// \brief Write the tables into dir: very_short.csv, wall_agreement.csv,
+///        wall_impulse.csv, short_term.csv, long_term.csv, runs.csv (each run's
+///        settings and CT),
+///        wall_pressure_<solver>.csv for each series and tables.md. Each file
+///        is written whole or not at all (temporary name, then rename).
+void write_tables(const Inputs& in, const Tables& t, const std::filesystem::path& dir);
+
+/// Write text to path through a temporary file and a rename; throws on failure.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace impact::compare

@@ -1,0 +1,208 @@
+/// \file figures.cpp
+#include "impact/compare/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "impact/compare/reference.hpp"
+
+namespace impact::compare {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.8g", v);
+  return b;
+}
+
+/// t [ms] and the probe pressures over p_J, whitespace separated, NaN as "NaN".
+std::string probe_data(const Record& r, double pJ) {
+  std::ostringstream o;
+  o << "# t[ms]";
+  for (double y : r.heights) o << " p/pJ(y=" << g(y) << ")";
+  o << "\n";
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    o << g(1e3 * r.t[i]);
+    for (const auto& p : r.probe) o << " " << (std::isfinite(p[i]) ? g(p[i] / pJ) : "NaN");
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string peak_data(const Record& r, double pJ) {
+  std::ostringstream o;
+  o << "# t[ms] p_max/pJ x[m] y[m]\n";
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    o << g(1e3 * r.t[i]) << " " << g(r.p_max[i] / pJ) << " " << g(r.p_max_x[i]) << " " << g(r.p_max_y[i]) << "\n";
+  return o.str();
+}
+
+const Snapshot* snapshot_at(const Record& r, double t, double tol) {
+  for (const Snapshot& s : r.snapshots)
+    if (std::abs(s.t - t) <= tol) return &s;
+  return nullptr;
+}
+
+/// Water only (SPH fluid particles, OpenFOAM cells with alpha >= 0.5) within
+/// the plotted window; returns the peak pressure of the water.
+double field_data(const Snapshot& s, double x0, const fs::path& file) {
+  std::ostringstream o;
+  o << "# x[m] y[m] p[MPa]\n";
+  double pp = -1e300;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (s.type[i] != 0) continue;
+    pp = std::max(pp, s.p[i]);
+    if (s.x[i] >= x0) o << g(s.x[i]) << " " << g(s.y[i]) << " " << g(s.p[i] / 1e6) << "\n";
+  }
+  write_file(file, o.str());
+  return pp;
+}
+
+void run_gnuplot(const fs::path& script) {
+  const fs::path log = fs::path(script).replace_extension(".log");
+  const std::string cmd = "cd '" + script.parent_path().string() + "' && gnuplot '" +
+                          script.filename().string() + "' > '" + log.filename().string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::ifstream f(log);
+    std::stringstream b;
+    b << f.rdbuf();
+    throw std::runtime_error("gnuplot failed on " + script.string() + " (see " + log.string() + "): " + b.str());
+  }
+}
+
+const char* label(const std::string& solver) {
+  return solver == "sph" ? "SPH" : solver == "foam" ? "OpenFOAM" : "acoustic series";
+}
+const char* colour(const std::string& solver) {
+  return solver == "sph" ? "#1f77b4" : solver == "foam" ? "#d62728" : "#333333";
+}
+
+}  // namespace
+
+std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs::path& dir) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    throw std::runtime_error("gnuplot not found on PATH (Debian package gnuplot-nox): cannot draw the figures");
+  const scene::Scene& s = in.scene;
+  const double pJ = s.p_J(), tA = s.acoustic_time();
+  const fs::path fig = dir / "figures", data = fig / "data";
+  fs::create_directories(data);
+  std::vector<fs::path> out;
+  std::vector<const Record*> series = in.runs();
+  series.push_back(&in.acoustic);
+  for (const Record* r : series) write_file(data / ("wall_pressure_" + r->solver + ".dat"), probe_data(*r, pJ));
+  for (const Record* r : in.runs()) write_file(data / ("field_peak_" + r->solver + ".dat"), peak_data(*r, pJ));
+
+  const std::string head = "set terminal pngcairo size 1200,800 font 'Sans,11'\n";
+  const std::string title = s.name + ": c0 = " + g(s.fluid.c0) + " m/s, p_J = " + g(pJ / 1e6) + " MPa";
+  double t_end = s.run.end_time;
+  for (const Record* r : in.runs())
+    if (!r->t.empty()) t_end = std::min(t_end, r->t.back());
+
+  // Wall pressure at the bed probe and at mid-depth.
+  std::size_t mid = 0;
+  for (std::size_t k = 1; k < s.probes.heights.size(); ++k)
+    if (std::abs(s.probes.heights[k] - 0.5 * s.geometry.h0) < std::abs(s.probes.heights[mid] - 0.5 * s.geometry.h0)) mid = k;
+  {
+    std::ostringstream gp;
+    gp << head << "set output 'wall_pressure.png'\nset multiplot layout 2,1 title '" << title << "'\n"
+       << "set grid\nset xrange [0:" << g(1e3 * t_end) << "]\nset ylabel 'p / p_J'\nset key top right\n"
+       << "set arrow 1 from " << g(1e3 * tA) << ", graph 0 to " << g(1e3 * tA) << ", graph 1 nohead dt 2 lc rgb '#888888'\n";
+    for (std::size_t k : {std::size_t{0}, mid}) {
+      gp << "set title 'wall pressure at y = " << g(s.probes.heights[k]) << " m" << (k == 0 ? " (bed probe)" : " (mid-depth)")
+         << "; dashed: t = h0/c0'\n";
+      if (k == mid) gp << "set xlabel 't [ms]'\n";
+      gp << "plot ";
+      for (std::size_t j = 0; j < series.size(); ++j)
+        gp << (j ? ", " : "") << "'data/wall_pressure_" << series[j]->solver << ".dat' u 1:" << k + 2
+           << " w l lw " << (series[j]->solver == "acoustic" ? "1.5 dt 2" : "2") << " lc rgb '" << colour(series[j]->solver)
+           << "' t '" << label(series[j]->solver) << "'";
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+    write_file(fig / "wall_pressure.gp", gp.str());
+    run_gnuplot(fig / "wall_pressure.gp");
+    out.push_back(fig / "wall_pressure.png");
+  }
+
+  // Field peak against p_J and the Tait plateau.
+  if (!in.runs().empty()) {
+    const auto shock = tait_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0, s.fluid.gamma);
+    std::ostringstream paper;
+    paper << "# t[ms] paper SPH p_p/pJ, paper Flow3D p_p/pJ\n";
+    bool any_paper = false;
+    for (const auto& r : t.very_short)
+      if (r.solver == "paper-sph") {
+        for (const auto& q : t.very_short)
+          if (q.solver == "paper-flow3d" && q.st == r.st) {
+            paper << g(1e3 * r.st) << " " << g(r.peak_pa / pJ) << " " << g(q.peak_pa / pJ) << "\n";
+            any_paper = true;
+          }
+      }
+    write_file(data / "field_peak_paper.dat", paper.str());
+    std::ostringstream gp;
+    gp << head << "set output 'field_peak.png'\nset title '" << title
+       << ": peak of the pressure field'\nset grid\nset xlabel 't [ms]'\nset ylabel 'p_{max} / p_J'\n"
+       << "set xrange [0:" << g(1e3 * t_end) << "]\nset yrange [0:1.4]\nset key bottom left\n"
+       << "plot 1 w l lw 1.5 lc rgb '#000000' t 'p_J', " << g(shock.p / pJ)
+       << " w l dt 2 lc rgb '#555555' t 'Tait plateau (Rankine-Hugoniot)'";
+    for (const Record* r : in.runs())
+      gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '" << label(r->solver) << "'";
+    if (any_paper)
+      gp << ", 'data/field_peak_paper.dat' u 1:2 w p pt 7 ps 1.5 lc rgb '#1f77b4' t 'SPH (paper)'"
+         << ", 'data/field_peak_paper.dat' u 1:3 w p pt 5 ps 1.5 lc rgb '#d62728' t 'Flow3D (paper)'";
+    gp << "\n";
+    write_file(fig / "field_peak.gp", gp.str());
+    run_gnuplot(fig / "field_peak.gp");
+    out.push_back(fig / "field_peak.png");
+  }
+
+  // Pressure field at each snapshot time: SPH left, OpenFOAM right, one colour scale.
+  const double x0 = std::max(0., s.geometry.L - 2.), ytop = s.geometry.h0 + 0.15;
+  for (double st : s.run.snapshot_times) {
+    struct Panel { const Record* r; const Snapshot* sn; double pp; double d; };
+    std::vector<Panel> panels;
+    for (const Record* r : in.runs()) {
+      const double tol = r->t.size() > 1 ? 0.5 * (r->t[1] - r->t[0]) : 1e-9;
+      const Snapshot* sn = snapshot_at(*r, st, tol);
+      if (!sn) continue;
+      const double d = r->solver == "sph" ? s.sph.d0 : s.foam.cell;
+      const double pp = field_data(*sn, x0, data / ("field_" + r->solver + "_" + g(st) + ".dat"));
+      panels.push_back({r, sn, pp, d});
+    }
+    if (panels.empty()) continue;
+    double hi = pJ;
+    for (const auto& p : panels) hi = std::max(hi, p.pp);
+    const std::string png = "field_" + g(st) + ".png";
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size " << 900 * panels.size() << ",400 font 'Sans,11'\nset output '" << png << "'\n"
+       << "set multiplot layout 1," << panels.size() << " title '" << title << ": pressure field at ST = " << g(st) << " s'\n"
+       << "set xrange [" << g(x0) << ":" << g(s.geometry.L) << "]\nset yrange [0:" << g(ytop) << "]\n"
+       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset cblabel 'p [MPa]'\n"
+       << "set cbrange [" << g(-0.25 * pJ / 1e6) << ":" << g(hi / 1e6) << "]\n"
+       << "set palette defined (0 '#313695', 0.2 '#74add1', 0.35 '#e0f3f8', 0.55 '#fee090', 0.8 '#f46d43', 1 '#a50026')\n"
+       << "set style fill solid noborder\n";
+    for (const auto& p : panels) {
+      gp << "set title '" << label(p.r->solver) << ", p_p = " << g(std::round(p.pp / 1e4) / 1e2) << " MPa ("
+         << g(std::round(1e3 * p.pp / pJ) / 10.) << " % of p_J), CT " << g(std::round(p.r->ct_s)) << " s'\n"
+         << "plot 'data/field_" << p.r->solver << "_" << g(st) << ".dat' u 1:2:(" << g(0.5 * p.d) << "):("
+         << g(0.5 * p.d) << "):3 w boxxy lc palette notitle\n";
+    }
+    gp << "unset multiplot\n";
+    const fs::path script = fig / ("field_" + g(st) + ".gp");
+    write_file(script, gp.str());
+    run_gnuplot(script);
+    out.push_back(fig / png);
+  }
+  return out;
+}
+
+}  // namespace impact::compare

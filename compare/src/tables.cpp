@@ -1,0 +1,381 @@
+/// \file tables.cpp
+#include "impact/compare/tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "impact/compare/paper.hpp"
+#include "impact/compare/reference.hpp"
+
+namespace impact::compare {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kShortTerm[] = {0.009, 0.010};
+constexpr double kLongTermFroude[] = {2.86, 0.1};
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// Hydrostatic pressure of the still layer at height y (zero without gravity).
+double hydrostatic(const scene::Scene& s, double y) {
+  return s.physics.gravity ? s.fluid.rho0 * s.fluid.g * std::max(0., s.geometry.h0 - y) : 0.;
+}
+
+/// Time integral of f - base over [0, T] by the trapezoidal rule; the stretch
+/// before the first sample is taken at the first sample's value, the last
+/// partial interval is interpolated. NaN when the series stops short of T.
+double impulse(const std::vector<double>& t, const std::vector<double>& f, double base, double T) {
+  if (t.empty() || t.back() < T * (1. - 1e-9)) return kNaN;
+  double I = (f[0] - base) * std::min(t[0], T);
+  for (std::size_t i = 1; i < t.size() && t[i - 1] < T; ++i) {
+    const double t1 = std::min(t[i], T);
+    const double f1 = f[i - 1] + (f[i] - f[i - 1]) * (t1 - t[i - 1]) / (t[i] - t[i - 1]);
+    I += 0.5 * (f[i - 1] + f1 - 2. * base) * (t1 - t[i - 1]);
+  }
+  return std::isfinite(I) ? I : kNaN;
+}
+
+/// The series at ts, taking the nearest end sample when ts lies within half
+/// a sample interval beyond it (a run's last sample may fall just short of
+/// its end time).
+double at_snapshot(const Record& r, const std::vector<double>& f, double ts) {
+  if (r.t.size() < 2) return kNaN;
+  const double half = 0.5 * (r.t[1] - r.t[0]);
+  if (ts > r.t.back() && ts <= r.t.back() + half) return f.back();
+  if (ts < r.t.front() && ts >= r.t.front() - half) return f.front();
+  return at(r.t, f, ts);
+}
+
+double end_of(const Record& r) { return r.t.empty() ? 0. : r.t.back(); }
+
+}  // namespace
+
+std::vector<const Record*> Inputs::runs() const {
+  std::vector<const Record*> r;
+  if (sph) r.push_back(&*sph);
+  if (foam) r.push_back(&*foam);
+  return r;
+}
+
+Inputs make_inputs(scene::Scene scene, std::string scene_file, std::optional<Record> sph,
+                   std::optional<Record> foam) {
+  Inputs in{std::move(scene), std::move(scene_file), std::move(sph), std::move(foam), {}};
+  const scene::Scene& s = in.scene;
+  for (const Record* r : in.runs())
+    if (r->heights != s.probes.heights)
+      throw ReadError(r->source + ": probe heights differ from the scene's " + in.scene_file);
+  const double tv = acoustic_validity(s.geometry.L, s.fluid.c0);
+  std::vector<double> grid;
+  if (in.sph) grid = in.sph->t;
+  else if (in.foam) grid = in.foam->t;
+  else
+    for (double t = 0.; t <= s.run.end_time * (1. + 1e-9); t += s.probes.interval) grid.push_back(t);
+  Record& a = in.acoustic;
+  a.solver = "acoustic";
+  a.source = "linear acoustics in a strip (SPEC 5), valid to 2 L / c0";
+  a.settings = "strip series, summed to 1e-4 of p_J";
+  a.heights = s.probes.heights;
+  a.probe.assign(a.heights.size(), {});
+  for (double t : grid) {
+    if (t >= tv) break;
+    a.t.push_back(t);
+    const auto p = acoustic_wall_pressure(a.heights, t, s.geometry.h0, s.fluid.c0, s.p_J());
+    for (std::size_t k = 0; k < p.size(); ++k) a.probe[k].push_back(p[k] + hydrostatic(s, a.heights[k]));
+  }
+  return in;
+}
+
+std::vector<double> very_short_times(const scene::Scene& s) {
+  std::vector<double> st;
+  for (double t : s.run.snapshot_times)
+    if (t <= 10. * s.acoustic_time()) st.push_back(t);
+  return st;
+}
+
+Tables make_tables(const Inputs& in) {
+  const scene::Scene& s = in.scene;
+  const double pJ = s.p_J(), c0 = s.fluid.c0, tA = s.acoustic_time();
+  const auto& G = s.geometry;
+  Tables T;
+
+  // Very short term: field peak at each very-short ST.
+  for (double st : very_short_times(s)) {
+    for (const Record* r : in.runs()) {
+      const double p = at_snapshot(*r, r->p_max, st);
+      if (std::isfinite(p)) T.very_short.push_back({r->solver, c0, st, p, pJ, p / pJ - 1., r->ct_s});
+    }
+    if (const auto pp = paper_panel(G.h0, G.v0, G.L, s.fluid.rho0, c0, st)) {
+      T.very_short.push_back({"paper-sph", c0, st, pp->sph_pa, pJ, pp->sph_pa / pJ - 1., pp->sph_ct});
+      T.very_short.push_back({"paper-flow3d", c0, st, pp->flow3d_pa, pJ, pp->flow3d_pa / pJ - 1., pp->flow3d_ct});
+    }
+    T.very_short.push_back({"analytic", c0, st, pJ, pJ, 0., std::nullopt});
+  }
+
+  // Bed-probe agreement over the plateau, the relief and the whole impact.
+  const double t_all = std::min({1e-3, acoustic_validity(G.L, c0), s.run.end_time});
+  const struct { const char* name; double t0, t1; } windows[] = {
+      {"plateau", 0.1 * tA, 0.9 * tA}, {"relief", 1.05 * tA, 1.4 * tA}, {"all", 1e-3 * s.probes.interval, t_all}};
+  auto series = [](const Record& r) {
+    return [&r](double t) { return at(r.t, r.probe[0], t); };
+  };
+  std::vector<std::pair<const Record*, const Record*>> pairs;
+  for (const Record* r : in.runs()) pairs.emplace_back(r, &in.acoustic);
+  if (in.sph && in.foam) pairs.emplace_back(&*in.sph, &*in.foam);
+  for (const auto& [a, b] : pairs)
+    for (const auto& w : windows) {
+      const WindowError e = window_error(a->t, a->probe[0], series(*b), w.t0, w.t1, pJ);
+      T.wall_agreement.push_back({c0, a->solver + "-" + b->solver, w.name, w.t0, w.t1, e.rms_rel, e.peak_rel, e.samples});
+    }
+
+  // Wall pressure impulse (impact part, the still layer's hydrostatic taken off).
+  double t_imp = std::min(acoustic_validity(G.L, c0), s.run.end_time);
+  for (const Record* r : in.runs()) t_imp = std::min(t_imp, end_of(*r));
+  if (!in.acoustic.t.empty()) t_imp = std::min(t_imp, end_of(in.acoustic));
+  for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
+    const double y = s.probes.heights[k], base = hydrostatic(s, y);
+    ImpulseRow row{y, t_imp, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
+                   impulse(in.acoustic.t, in.acoustic.probe[k], base, t_imp), std::nullopt, std::nullopt};
+    if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, t_imp);
+    if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, t_imp);
+    T.impulse.push_back(row);
+  }
+
+  // Short term: the largest wall pressure within h0/4 of the still-water level.
+  for (double st : kShortTerm) {
+    for (const Record* r : in.runs()) {
+      ShortTermRow row{r->solver, c0, st, {}, {}, {}, r->ct_s, ""};
+      if (end_of(*r) < st) {
+        row.status = "not run (run ends at " + fmt("%.3g", end_of(*r)) + " s)";
+      } else {
+        double best = -std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < r->heights.size(); ++k) {
+          if (std::abs(r->heights[k] - G.h0) > 0.25 * G.h0) continue;
+          const double p = at_snapshot(*r, r->probe[k], st);
+          if (p > best) { best = p; row.y_m = r->heights[k]; }
+        }
+        if (row.y_m) {
+          row.peak_pa = best;
+          row.peak_abs_pa = best + 1e5;
+          row.status = "ok";
+        } else {
+          row.status = "no probe within h0/4 of the still-water level";
+        }
+      }
+      T.short_term.push_back(row);
+    }
+    if (const auto pp = paper_panel(G.h0, G.v0, G.L, s.fluid.rho0, c0, st)) {
+      const char* why = "paper: peak of the field; gauge or absolute not stated";
+      T.short_term.push_back({"paper-sph", c0, st, pp->sph_pa, {}, {}, pp->sph_ct, why});
+      T.short_term.push_back({"paper-flow3d", c0, st, pp->flow3d_pa, {}, {}, pp->flow3d_ct, why});
+    }
+  }
+
+  // Long term: layout only until the long-term scenes exist.
+  for (double fr : kLongTermFroude) {
+    LongTermRow row;
+    row.fr = fr;
+    row.regime = fr > 1. ? "jet" : "reflected bore";
+    const bool this_scene = std::abs(s.froude() - fr) <= 0.01 * fr && s.run.end_time >= 0.1;
+    row.status = this_scene ? "long-term analysis not implemented for this scene yet" : "not run";
+    T.long_term.push_back(row);
+  }
+  return T;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".part";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+namespace {
+
+std::string wall_pressure_csv(const Record& r) {
+  std::ostringstream o;
+  o << "t";
+  for (double y : r.heights) o << ",y=" << num(y);
+  o << "\n";
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    o << num(r.t[i]);
+    for (const auto& p : r.probe) o << "," << num(p[i]);
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string pct(double rel) { return std::isfinite(rel) ? fmt("%+.1f %%", 100. * rel) : "-"; }
+std::string mpa(double pa) { return std::isfinite(pa) ? fmt("%.3f", pa / 1e6) : "-"; }
+std::string seconds(const std::optional<double>& s) {
+  return s && std::isfinite(*s) ? fmt("%.3g", *s) : "-";
+}
+
+const char* solver_name(const std::string& s) {
+  if (s == "sph") return "SPH (this suite)";
+  if (s == "foam") return "OpenFOAM (this suite)";
+  if (s == "paper-sph") return "SPH (paper)";
+  if (s == "paper-flow3d") return "Flow3D (paper)";
+  if (s == "analytic") return "Joukowsky p_J";
+  if (s == "acoustic") return "acoustic series";
+  return s.c_str();
+}
+
+std::string markdown(const Inputs& in, const Tables& T) {
+  const scene::Scene& s = in.scene;
+  const double pJ = s.p_J();
+  const auto shock = tait_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0, s.fluid.gamma);
+  std::ostringstream o;
+  o << "# " << s.name << ": tables\n\n";
+  o << "Scene file `" << in.scene_file << "`: h0 = " << num(s.geometry.h0) << " m, v0 = "
+    << num(s.geometry.v0) << " m/s, L = " << num(s.geometry.L) << " m, c0 = " << num(s.fluid.c0)
+    << " m/s, rho0 = " << num(s.fluid.rho0) << " kg/m3; p_J = rho0 c0 v0 = " << mpa(pJ)
+    << " MPa; the Tait fluid's own plateau (Rankine-Hugoniot) " << mpa(shock.p) << " MPa ("
+    << pct(shock.p / pJ - 1.) << "). Pressures are gauge.\n\n";
+  for (const Record* r : in.runs())
+    o << "- " << solver_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
+      << " s, " << r->steps << " steps; `" << r->source << "`\n";
+  if (in.runs().empty()) o << "- no solver run given: references only\n";
+  o << "\n## Very short term: peak of the pressure field p_p [MPa] (error against p_J)\n\n";
+  std::vector<std::string> solvers;
+  for (const auto& r : T.very_short)
+    if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end()) solvers.push_back(r.solver);
+  o << "| c0 [m/s] | ST [s] |";
+  for (const auto& n : solvers) o << " " << solver_name(n) << " |";
+  o << "\n|---|---|";
+  for (std::size_t i = 0; i < solvers.size(); ++i) o << "---|";
+  o << "\n";
+  for (double st : very_short_times(s)) {
+    o << "| " << num(s.fluid.c0) << " | " << fmt("%.1e", st) << " |";
+    for (const auto& n : solvers) {
+      auto it = std::find_if(T.very_short.begin(), T.very_short.end(),
+                             [&](const VeryShortRow& r) { return r.solver == n && r.st == st; });
+      if (it == T.very_short.end()) o << " - |";
+      else if (n == "analytic") o << " " << mpa(it->peak_pa) << " |";
+      else o << " " << mpa(it->peak_pa) << " (" << pct(it->rel_err) << ") |";
+    }
+    o << "\n";
+  }
+  o << "| CT [s] | |";
+  for (const auto& n : solvers) {
+    std::string ct = "-";
+    for (const auto& r : T.very_short)
+      if (r.solver == n && r.ct_s) ct = seconds(r.ct_s) + (n.rfind("paper", 0) == 0 ? " (to each ST)" : " (whole run)");
+    o << " " << ct << " |";
+  }
+  o << "\n\n";
+
+  o << "## Wall pressure at the bed probe (y = " << num(s.probes.heights.front())
+    << " m): difference over windows, in % of p_J\n\n"
+       "| pair | window | t [ms] | RMS | peak | samples |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : T.wall_agreement)
+    o << "| " << r.pair << " | " << r.window << " | " << fmt("%.3f", 1e3 * r.t0) << " - "
+      << fmt("%.3f", 1e3 * r.t1) << " | " << fmt("%.2f", 100. * r.rms_rel) << " | "
+      << fmt("%.2f", 100. * r.peak_rel) << " | " << r.samples << " |\n";
+  o << "\nplateau: 0.1-0.9 h0/c0 (the bed holds p_J); relief: 1.05-1.4 h0/c0 (the surface "
+       "rarefaction arrives); all: from impact to min(1 ms, 2 L/c0, end of run).\n\n";
+
+  if (!T.impulse.empty()) {
+    o << "## Wall pressure impulse over 0-" << fmt("%.3g", 1e3 * T.impulse.front().window_s)
+      << " ms [Pa s] (hydrostatic part removed)\n\n"
+         "| y [m] | Cooker-Peregrine P(y) | acoustic series | SPH | OpenFOAM |\n|---|---|---|---|---|\n";
+    auto pas = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.1f", *v) : "-"; };
+    for (const auto& r : T.impulse)
+      o << "| " << num(r.y) << " | " << pas(r.cooker_peregrine) << " | " << pas(r.acoustic) << " | " << pas(r.sph)
+        << " | " << pas(r.foam) << " |\n";
+    o << "\nP(y) is the limit of the acoustic impulse for long times; over a window of a few h0/c0 "
+         "the acoustic column shows how far that limit is.\n\n";
+  }
+
+  o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
+       "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | status |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : T.short_term)
+    o << "| " << solver_name(r.solver) << " | " << num(r.st) << " | " << (r.peak_pa ? fmt("%.4g", *r.peak_pa) : "-")
+      << " | " << (r.peak_abs_pa ? fmt("%.4g", *r.peak_abs_pa) : "-") << " | " << (r.y_m ? num(*r.y_m) : "-")
+      << " | " << r.status << " |\n";
+  o << "\nAbsolute = gauge + 1e5 Pa (the OpenFOAM case's ambient).\n\n";
+
+  o << "## Long term\n\n| Fr | regime | run-up [m] | h1 [m] | bore speed [m/s] | wall force [N/m] | "
+       "rho0 g h1^2/2 [N/m] | status |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : T.long_term)
+    o << "| " << num(r.fr) << " | " << r.regime << " | " << (r.runup_m ? num(*r.runup_m) : "-") << " | "
+      << (r.h1_m ? num(*r.h1_m) : "-") << " | " << (r.bore_speed_mps ? num(*r.bore_speed_mps) : "-") << " | "
+      << (r.wall_force_npm ? num(*r.wall_force_npm) : "-") << " | " << (r.ref_force_npm ? num(*r.ref_force_npm) : "-")
+      << " | " << r.status << " |\n";
+  return o.str();
+}
+
+}  // namespace
+
+void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream vs;
+  vs << "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\n";
+  for (const auto& r : T.very_short)
+    vs << r.solver << "," << num(r.c0) << "," << num(r.st) << "," << num(r.peak_pa) << ","
+       << num(r.pj_pa) << "," << num(r.rel_err) << "," << num(r.ct_s) << "\n";
+  write_file(dir / "very_short.csv", vs.str());
+
+  std::ostringstream wa;
+  wa << "c0,pair,window,rms_rel,peak_rel\n";
+  for (const auto& r : T.wall_agreement)
+    wa << num(r.c0) << "," << r.pair << "," << r.window << "," << num(r.rms_rel) << "," << num(r.peak_rel) << "\n";
+  write_file(dir / "wall_agreement.csv", wa.str());
+
+  std::ostringstream im;
+  im << "y,window_s,cooker_peregrine_pas,acoustic_pas,sph_pas,foam_pas\n";
+  for (const auto& r : T.impulse)
+    im << num(r.y) << "," << num(r.window_s) << "," << num(r.cooker_peregrine) << "," << num(r.acoustic)
+       << "," << num(r.sph) << "," << num(r.foam) << "\n";
+  write_file(dir / "wall_impulse.csv", im.str());
+
+  std::ostringstream st;
+  st << "solver,c0,st,peak_pa,peak_abs_pa,y_m,ct_s,status\n";
+  for (const auto& r : T.short_term)
+    st << r.solver << "," << num(r.c0) << "," << num(r.st) << "," << num(r.peak_pa) << ","
+       << num(r.peak_abs_pa) << "," << num(r.y_m) << "," << num(r.ct_s) << ",\"" << r.status << "\"\n";
+  write_file(dir / "short_term.csv", st.str());
+
+  std::ostringstream lt;
+  lt << "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status\n";
+  for (const auto& r : T.long_term)
+    lt << num(r.fr) << "," << r.regime << "," << num(r.runup_m) << "," << num(r.h1_m) << ","
+       << num(r.bore_speed_mps) << "," << num(r.wall_force_npm) << "," << num(r.ref_force_npm) << ",\""
+       << r.status << "\"\n";
+  write_file(dir / "long_term.csv", lt.str());
+
+  std::ostringstream ru;
+  ru << "solver,scene,settings,ct_s,steps,source\n";
+  for (const Record* r : in.runs())
+    ru << r->solver << "," << in.scene.name << ",\"" << r->settings << "\"," << num(r->ct_s) << "," << r->steps
+       << ",\"" << r->source << "\"\n";
+  write_file(dir / "runs.csv", ru.str());
+
+  for (const Record* r : in.runs()) write_file(dir / ("wall_pressure_" + r->solver + ".csv"), wall_pressure_csv(*r));
+  write_file(dir / "wall_pressure_acoustic.csv", wall_pressure_csv(in.acoustic));
+  write_file(dir / "tables.md", markdown(in, T));
+}
+
+}  // namespace impact::compare

@@ -1,0 +1,146 @@
+/// \file test_compare_tables.cpp
+/// \brief The tables and the regression check: a run that reproduces the
+///        references exactly shows no difference, a run off by a known amount
+///        shows that amount, and `check` passes the one and names the other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "impact/compare/check.hpp"
+#include "impact/compare/reference.hpp"
+#include "impact/compare/tables.hpp"
+#include "impact/scene/scene.hpp"
+
+using namespace impact;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The coarse paper-like scene of the OpenFOAM tests (h0 0.5, v0 10, L 4, c0 1400).
+scene::Scene strip() { return scene::load(IMPACT_SOURCE_DIR "/tests/foam/coarse.toml", {}, "strip"); }
+
+/// A run that is the acoustic series itself, its field peak p_J times `peak`.
+compare::Record ideal_run(const scene::Scene& s, const std::string& solver, double peak) {
+  const compare::Inputs ref = compare::make_inputs(s, "strip", std::nullopt, std::nullopt);
+  compare::Record r = ref.acoustic;
+  r.solver = solver;
+  r.source = "built in the test";
+  r.settings = "ideal";
+  r.p_max.assign(r.t.size(), peak * s.p_J());
+  r.p_max_x.assign(r.t.size(), s.geometry.L);
+  r.p_max_y.assign(r.t.size(), 0.);
+  r.wall_force.assign(r.t.size(), 0.);
+  r.ct_s = 1.;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("impact-tables-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+}  // namespace
+
+TEST(Tables, IdealRunsAgreeWithTheReferencesAndEachOther) {
+  const scene::Scene s = strip();
+  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.03));
+  const auto T = compare::make_tables(in);
+  int sph_rows = 0;
+  for (const auto& r : T.very_short) {
+    if (r.solver == "sph") {
+      EXPECT_NEAR(r.rel_err, 0., 1e-12);
+      ++sph_rows;
+    } else if (r.solver == "foam") {
+      EXPECT_NEAR(r.rel_err, 0.03, 1e-12);
+    } else if (r.solver == "paper-sph" && r.st == 3e-4) {
+      EXPECT_NEAR(r.peak_pa, 13.8e6, 1.);  // SPEC 5, Table 1
+    }
+  }
+  EXPECT_EQ(sph_rows, 2);
+  ASSERT_EQ(T.wall_agreement.size(), 9u);  // 3 pairs x 3 windows
+  for (const auto& r : T.wall_agreement) {
+    EXPECT_LT(r.rms_rel, 1e-12) << r.pair << " " << r.window;
+    EXPECT_GT(r.samples, 10) << r.pair << " " << r.window;
+  }
+  // The impulse columns integrate the same series the same way.
+  for (const auto& r : T.impulse) {
+    ASSERT_TRUE(r.sph && r.foam);
+    EXPECT_NEAR(*r.sph, r.acoustic, 1e-9 * std::abs(r.acoustic));
+    EXPECT_NEAR(r.cooker_peregrine, compare::pressure_impulse(r.y, 0.5, 1000., 10.), 1e-9);
+  }
+  // The runs end at 1 ms: the short-term rows say so instead of inventing a value.
+  for (const auto& r : T.short_term)
+    if (r.solver == "sph") {
+      EXPECT_FALSE(r.peak_pa);
+      EXPECT_NE(r.status.find("not run"), std::string::npos);
+    }
+}
+
+TEST(Tables, AcousticReferenceHoldsJoukowskyAtTheBedUntilTheAcousticTime) {
+  const scene::Scene s = strip();
+  const auto in = compare::make_inputs(s, "strip", std::nullopt, std::nullopt);
+  const double tA = s.acoustic_time();
+  for (std::size_t i = 0; i < in.acoustic.t.size(); ++i)
+    if (in.acoustic.t[i] > 0.05 * tA && in.acoustic.t[i] < 0.95 * tA) {
+      EXPECT_NEAR(in.acoustic.probe[0][i] / s.p_J(), 1., 2e-3) << in.acoustic.t[i];
+    }
+  EXPECT_LT(in.acoustic.t.back(), 2. * s.geometry.L / s.fluid.c0);
+}
+
+TEST(Check, PassesRowsInsideAndNamesEveryRowOutside) {
+  const scene::Scene s = strip();
+  const fs::path dir = temp_dir("check");
+  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.06));
+  compare::write_tables(in, compare::make_tables(in), dir);
+  write(dir / "tol.toml", R"(
+[very_short]
+sph = 0.01        # the ideal run sits on p_J
+foam = 0.05       # 6 % high: out
+sph-foam = 0.10   # 6 % apart: in
+[wall_agreement.plateau]
+sph-acoustic = { rms = 0.001, peak = 0.001 }
+sph-foam = { rms = 0.001 }
+)");
+  const auto res = compare::check(dir / "tol.toml", {dir});
+  int fails = 0, foam_fails = 0;
+  for (const auto& r : res) {
+    fails += !r.pass;
+    if (!r.pass && r.what.find("foam c0 = 1400") != std::string::npos) ++foam_fails;
+  }
+  EXPECT_EQ(foam_fails, 2);  // both very-short STs
+  EXPECT_EQ(fails, 2);
+  EXPECT_EQ(res.size(), 2u + 2u + 2u + 2u + 1u);
+
+  // A tolerance for data that is not there fails rather than passes.
+  write(dir / "tol2.toml", "[wall_agreement.relief]\nsph-nothing = { rms = 1.0 }\n");
+  const auto res2 = compare::check(dir / "tol2.toml", {dir});
+  ASSERT_EQ(res2.size(), 1u);
+  EXPECT_FALSE(res2[0].pass);
+  fs::remove_all(dir);
+}
+
+TEST(Check, RefusesAMalformedToleranceFileNamingIt) {
+  const fs::path dir = temp_dir("bad");
+  write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\n");
+  write(dir / "syntax.toml", "[very_short]\nsph = = 0.1\n");
+  write(dir / "unknown.toml", "[very_short]\nsph_typo = 0.1\n");
+  write(dir / "negative.toml", "[very_short]\nsph = -0.1\n");
+  for (const char* f : {"syntax.toml", "unknown.toml", "negative.toml"}) {
+    try {
+      (void)compare::check(dir / f, {dir});
+      ADD_FAILURE() << f << " was accepted";
+    } catch (const compare::ReadError& e) {
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
+  write(dir / "ok.toml", "[very_short]\nsph = 0.1\n");
+  write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\nsph,1400,0.0003,1\n");
+  EXPECT_THROW((void)compare::check(dir / "ok.toml", {dir}), compare::ReadError);  // truncated row
+  fs::remove_all(dir);
+}
