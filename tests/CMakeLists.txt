@@ -36,3 +36,5 @@ add_test(NAME sph_cli_bad_input
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_cli.cmake)
 set_tests_properties(sph_cli_bad_input PROPERTIES LABELS unit)
 add_subdirectory(foam)
+add_subdirectory(compare)
+add_subdirectory(regression)

@@ -1,0 +1,36 @@
+#!/bin/bash
+# ./Allrun --quick in a temporary folder: every stage passes, and the report,
+# the tables and the figures exist and parse. Arguments: repository root,
+# build folder.
+set -eu
+root=$1 build=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+IMPACT_BUILD_DIR="$build" "$root/Allrun" --quick --out "$tmp/results" > "$tmp/allrun.log" 2>&1 \
+    || { tail -n 30 "$tmp/allrun.log"; exit 1; }
+tail -n 6 "$tmp/allrun.log"
+r="$tmp/results"
+fail() { echo "FAIL: $*"; exit 1; }
+grep -q "^## Very short term" "$r/REPORT.md" || fail "REPORT.md has no very-short section"
+header() { [ "$(head -n 1 "$1")" = "$2" ] || fail "$1: header '$(head -n 1 "$1")', expected '$2'"; }
+for scene in impact-c1400 impact-c700; do
+    d="$r/$scene"
+    header "$d/very_short.csv" "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s"
+    header "$d/wall_agreement.csv" "c0,pair,window,rms_rel,peak_rel"
+    header "$d/short_term.csv" "solver,c0,st,peak_pa,peak_abs_pa,y_m,ct_s,status"
+    header "$d/long_term.csv" "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status"
+    for s in sph foam acoustic; do
+        head -n 1 "$d/wall_pressure_$s.csv" | grep -q '^t,y=' || fail "$d/wall_pressure_$s.csv: no t,y=... header"
+    done
+    # Both solvers have a row at each very-short ST, every field a number where one is due
+    for s in sph foam; do
+        n=$(awk -F, -v s="$s" '$1 == s && $4 + 0 > 0 && $5 + 0 > 0 && $6 != "" { n++ } END { print n + 0 }' "$d/very_short.csv")
+        [ "$n" -ge 2 ] || fail "$d/very_short.csv: $n complete rows for $s"
+    done
+    for png in wall_pressure field_peak field_0.0003 field_0.0005; do
+        f="$d/figures/$png.png"
+        [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$f is not a PNG"
+        [ "$(stat -c %s "$f")" -gt 10000 ] || fail "$f is nearly empty"
+    done
+done
+echo "Allrun --quick: report, tables and figures present"
