@@ -64,7 +64,8 @@ Table read_table(const fs::path& f) {
   t.file = f.string();
   std::string s;
   for (std::size_t n = 1; std::getline(in, s); ++n) {
-    if (in.eof()) throw ReadError(t.file + ":" + std::to_string(n) + ": line cut short (no end of line)");
+    if (in.eof())
+      throw ReadError(t.file + ":" + std::to_string(n) + ": line cut short (no end of line)");
     std::vector<std::string> w = words(s);
     if (w.empty()) continue;
     if (w[0][0] == '#') {
@@ -77,9 +78,12 @@ Table read_table(const fs::path& f) {
     std::vector<double> row;
     row.reserve(w.size());
     for (const std::string& x : w) {
-      if (const auto v = number(x)) row.push_back(*v);
-      else if (std::isalpha(static_cast<unsigned char>(x[0]))) row.push_back(kNaN);
-      else throw ReadError(t.file + ":" + std::to_string(n) + ": malformed value '" + x + "'");
+      if (const auto v = number(x))
+        row.push_back(*v);
+      else if (std::isalpha(static_cast<unsigned char>(x[0])))
+        row.push_back(kNaN);
+      else
+        throw ReadError(t.file + ":" + std::to_string(n) + ": malformed value '" + x + "'");
     }
     t.rows.push_back(std::move(row));
     t.line.push_back(n);
@@ -115,7 +119,8 @@ Columns columns(const Table& t) {
 }
 std::size_t column(const Table& t, const Columns& c, std::string_view name) {
   const auto it = c.at.find(name);
-  if (it == c.at.end()) throw ReadError(t.file + ": no column " + std::string(name) + " in the header");
+  if (it == c.at.end())
+    throw ReadError(t.file + ": no column " + std::string(name) + " in the header");
   return it->second;
 }
 
@@ -126,7 +131,8 @@ std::vector<std::pair<double, Table>> pieces(const fs::path& pp, const std::stri
                                              const std::string& name) {
   const fs::path dir = pp / fo;
   if (!fs::is_directory(dir)) throw ReadError(dir.string() + ": missing folder");
-  const std::string stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
+  const std::string stem = fs::path(name).stem().string(),
+                    ext = fs::path(name).extension().string();
   struct Found {
     double start, order;
     fs::path file;
@@ -139,8 +145,10 @@ std::vector<std::pair<double, Table>> pieces(const fs::path& pp, const std::stri
       const std::string n = f.path().filename().string();
       if (n == name) {
         found.push_back({*start, -1., f.path()});
-      } else if (n.size() > stem.size() + 1 + ext.size() && n.starts_with(stem + "_") && n.ends_with(ext)) {
-        const auto t = number(std::string_view(n).substr(stem.size() + 1, n.size() - stem.size() - 1 - ext.size()));
+      } else if (n.size() > stem.size() + 1 + ext.size() && n.starts_with(stem + "_") &&
+                 n.ends_with(ext)) {
+        const auto t = number(
+            std::string_view(n).substr(stem.size() + 1, n.size() - stem.size() - 1 - ext.size()));
         if (t) found.push_back({*start, *t, f.path()});
       }
     }
@@ -174,10 +182,12 @@ std::vector<std::vector<double>> series(const fs::path& pp, const std::string& f
       std::vector<double> v;
       v.reserve(cols.size());
       for (const std::size_t c : cols) {
-        if (!std::isfinite(t.rows[r][c])) throw ReadError(t.where(r) + ": a number is expected in column " + std::to_string(c + 1));
+        if (!std::isfinite(t.rows[r][c]))
+          throw ReadError(t.where(r) + ": a number is expected in column " + std::to_string(c + 1));
         v.push_back(t.rows[r][c]);
       }
-      if (r > 0 && !(v[0] > t.rows[r - 1][cols[0]])) throw ReadError(t.where(r) + ": time does not increase");
+      if (r > 0 && !(v[0] > t.rows[r - 1][cols[0]]))
+        throw ReadError(t.where(r) + ": time does not increase");
       if (!last && (v[0] > next_start + tol || (next_rows && v[0] > next_first - tol))) break;
       out.push_back(std::move(v));
     }
@@ -202,14 +212,15 @@ void check_covers(const std::vector<std::vector<double>>& rows, const std::strin
   }
   if (end - prev > interval + 0.5 * dt) {
     char b[128];
-    std::snprintf(b, sizeof b, ": truncated, ends at t = %.6g s, the run's endTime is %.6g s", prev, end);
+    std::snprintf(b, sizeof b, ": truncated, ends at t = %.6g s, the run's endTime is %.6g s", prev,
+                  end);
     throw ReadError(what + b);
   }
 }
 
 /// The row whose time is nearest ts, within half a time step.
-const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows, double ts, double dt,
-                                   const std::string& what) {
+const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows, double ts,
+                                   double dt, const std::string& what) {
   auto it = std::lower_bound(rows.begin(), rows.end(), ts,
                              [](const std::vector<double>& r, double t) { return r[0] < t; });
   if (it == rows.end() || (it != rows.begin() && ts - (*(it - 1))[0] < (*it)[0] - ts)) --it;
@@ -228,7 +239,8 @@ std::map<std::string, std::string, std::less<>> entries(const fs::path& f) {
   std::map<std::string, std::string, std::less<>> e;
   for (std::string s; std::getline(in, s);) {
     const std::vector<std::string> w = words(s.substr(0, s.find("//")));
-    if (w.size() == 2 && w[1].size() > 1 && w[1].back() == ';') e.emplace(w[0], w[1].substr(0, w[1].size() - 1));
+    if (w.size() == 2 && w[1].size() > 1 && w[1].back() == ';')
+      e.emplace(w[0], w[1].substr(0, w[1].size() - 1));
   }
   return e;
 }
@@ -247,7 +259,8 @@ Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
   const Table U = read_table(dir / "U_midPlane.raw");
   const Columns cp = columns(P), ca = columns(A), cu = columns(U);
   const std::size_t x = column(P, cp, "x"), y = column(P, cp, "y"), p = column(P, cp, "p");
-  const std::size_t a = column(A, ca, "alpha.water"), ax = column(A, ca, "x"), ay = column(A, ca, "y");
+  const std::size_t a = column(A, ca, "alpha.water"), ax = column(A, ca, "x"),
+                    ay = column(A, ca, "y");
   const std::size_t ux = column(U, cu, "U_x"), uy = column(U, cu, "U_y");
   const std::size_t uxx = column(U, cu, "x"), uxy = column(U, cu, "y");
   if (A.rows.size() != P.rows.size() || U.rows.size() != P.rows.size()) {
@@ -282,7 +295,8 @@ Record read_foam(const fs::path& case_dir) {
 
   // The run finished: COMPLETE holds "CT <s> s" and "ranks <n>".
   const fs::path complete = case_dir / "COMPLETE";
-  if (!fs::exists(complete)) throw ReadError(complete.string() + ": missing, the run is not complete");
+  if (!fs::exists(complete))
+    throw ReadError(complete.string() + ": missing, the run is not complete");
   std::optional<double> ct, ranks;
   std::ifstream in(complete);
   for (std::string s; std::getline(in, s);) {
@@ -305,37 +319,51 @@ Record read_foam(const fs::path& case_dir) {
 
   // Wall probes: "# Probe k (x y z)" lines for k = 0, 1, ... (then "# Probe 0 1 ..."
   // and "# Time"), then t and one value per probe.
-  const auto probes = series(pp, "wallProbes", "p", [&](const Table& t) {
-    std::vector<double> ys;
-    for (const auto& c : t.comments) {
-      if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) && number(c[3])) {
-        ys.push_back(*number(c[3]));
-      }
-    }
-    if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
-    if (!r.heights.empty() && ys != r.heights) throw ReadError(t.file + ": other probe locations than the first file's");
-    r.heights = ys;
-    check_width(t, 1 + ys.size());
-    std::vector<std::size_t> cols(1 + ys.size());
-    for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
-    return cols;
-  }, tol);
+  const auto probes = series(
+      pp, "wallProbes", "p",
+      [&](const Table& t) {
+        std::vector<double> ys;
+        for (const auto& c : t.comments) {
+          if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) &&
+              number(c[3])) {
+            ys.push_back(*number(c[3]));
+          }
+        }
+        if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
+        if (!r.heights.empty() && ys != r.heights)
+          throw ReadError(t.file + ": other probe locations than the first file's");
+        r.heights = ys;
+        check_width(t, 1 + ys.size());
+        std::vector<std::size_t> cols(1 + ys.size());
+        for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
+        return cols;
+      },
+      tol);
   check_covers(probes, (pp / "wallProbes").string(), interval, dt, interval, end);
 
   // Per-step series, by header names (a parallel fieldMinMax has processor columns).
-  const auto minmax = series(pp, "pressureMinMax", "fieldMinMax.dat", [](const Table& t) {
-    const Columns c = columns(t);
-    const std::size_t loc = column(t, c, "locationmax");
-    return std::vector<std::size_t>{0, column(t, c, "max"), loc, loc + 1};
-  }, tol);
-  const auto force = series(pp, "wallForce", "force.dat", [](const Table& t) {
-    const Columns c = columns(t);
-    return std::vector<std::size_t>{0, column(t, c, "pressure_x")};
-  }, tol);
-  const auto volume = series(pp, "waterVolume", "volFieldValue.dat", [](const Table& t) {
-    const Columns c = columns(t);
-    return std::vector<std::size_t>{0, column(t, c, "volIntegratealpha.water")};
-  }, tol);
+  const auto minmax = series(
+      pp, "pressureMinMax", "fieldMinMax.dat",
+      [](const Table& t) {
+        const Columns c = columns(t);
+        const std::size_t loc = column(t, c, "locationmax");
+        return std::vector<std::size_t>{0, column(t, c, "max"), loc, loc + 1};
+      },
+      tol);
+  const auto force = series(
+      pp, "wallForce", "force.dat",
+      [](const Table& t) {
+        const Columns c = columns(t);
+        return std::vector<std::size_t>{0, column(t, c, "pressure_x")};
+      },
+      tol);
+  const auto volume = series(
+      pp, "waterVolume", "volFieldValue.dat",
+      [](const Table& t) {
+        const Columns c = columns(t);
+        return std::vector<std::size_t>{0, column(t, c, "volIntegratealpha.water")};
+      },
+      tol);
   check_covers(minmax, (pp / "pressureMinMax").string(), dt, dt, interval, end);
   check_covers(force, (pp / "wallForce").string(), dt, dt, interval, end);
   check_covers(volume, (pp / "waterVolume").string(), dt, dt, interval, end);
