@@ -409,6 +409,30 @@ Record read_foam(const fs::path& case_dir) {
                 app == cd.end() ? "OpenFOAM" : app->second.c_str(), get(cs, "cell", cs_file), dt,
                 static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
   r.settings = b;
+
+  // Computing time at each sample: the solver log's ExecutionTime after each
+  // "Time =" line. Left empty when the log is absent or does not cover the
+  // series (a restarted run logs only its last part).
+  if (app != cd.end()) {
+    std::ifstream log(case_dir / ("log." + app->second));
+    std::vector<std::pair<double, double>> clock;  // (t, execution time)
+    std::optional<double> t_now;
+    for (std::string line; log && std::getline(log, line);) {
+      const auto w = words(line);
+      if (w.size() == 3 && w[0] == "Time" && w[1] == "=") t_now = number(w[2]);
+      else if (t_now && w.size() >= 3 && w[0] == "ExecutionTime" && w[1] == "=")
+        if (const auto e = number(w[2])) clock.emplace_back(*t_now, *e);
+    }
+    std::size_t j = 0;
+    for (double t : r.t) {
+      while (j + 1 < clock.size() && clock[j].first < t - 0.5 * dt) ++j;
+      if (j >= clock.size() || std::abs(clock[j].first - t) > 0.5 * dt) {
+        r.ct.clear();
+        break;
+      }
+      r.ct.push_back(clock[j].second);
+    }
+  }
   return r;
 }
 

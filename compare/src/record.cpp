@@ -32,6 +32,7 @@ Record read_sph(const std::filesystem::path& file) {
     r.p_max_x = h5::read(root, "series/p_max_x");
     r.p_max_y = h5::read(root, "series/p_max_y");
     r.wall_force = h5::read(root, "series/wall_force");
+    if (f.exists("series/ct")) r.ct = h5::read(root, "series/ct");
     std::vector<hsize_t> dims;
     const std::vector<double> pp = h5::read(root, "series/probe_p", &dims);
     const std::size_t nt = r.t.size(), np = r.heights.size();

@@ -70,19 +70,21 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out) {
   // Very short term: Table 1 of every scene together.
   md << "\n## Very short term (ST of order h0/c0): the water-hammer peak\n\n"
      << "Peak of the pressure field p_p [MPa], with its error against the Joukowsky pressure "
-        "p_J = rho0 c0 v0; the paper's values (its Figs. 2-3) beside them.\n\n"
+        "p_J = rho0 c0 v0 and the computing time CT from the start of the run to that ST; the "
+        "paper's values (its Figs. 2-3) beside them.\n\n"
      << "| scene | c0 [m/s] | ST [s] | SPH | OpenFOAM | paper SPH | paper Flow3D | p_J |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   std::ostringstream para;
   for (const auto& s : scenes) {
-    std::map<double, std::map<std::string, std::pair<double, double>>> by_st;  // st -> solver -> (p, err)
+    struct Cell { double p, err, ct; };
+    std::map<double, std::map<std::string, Cell>> by_st;  // st -> solver -> values
     double c0 = 0., pJ = 0.;
     for (const auto& r : s.vs.rows) {
       const std::string solver = r[s.vs.col("solver")];
       const double st = num(s.vs, r, "st");
       c0 = num(s.vs, r, "c0");
       pJ = num(s.vs, r, "pj_pa");
-      by_st[st][solver] = {num(s.vs, r, "peak_pa"), num(s.vs, r, "rel_err")};
+      by_st[st][solver] = {num(s.vs, r, "peak_pa"), num(s.vs, r, "rel_err"), num(s.vs, r, "ct_s")};
       vs_all << s.name;
       for (const auto& v : r) vs_all << "," << v;
       vs_all << "\n";
@@ -92,14 +94,15 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out) {
       for (const char* solver : {"sph", "foam", "paper-sph", "paper-flow3d"}) {
         const auto it = row.find(solver);
         if (it == row.end()) md << " - |";
-        else md << " " << f("%.2f", it->second.first / 1e6) << " (" << f("%+.1f %%", 100. * it->second.second) << ") |";
+        else md << " " << f("%.2f", it->second.p / 1e6) << " (" << f("%+.1f %%", 100. * it->second.err) << "), CT "
+                << f("%.3g", it->second.ct) << " s |";
       }
       md << " " << f("%.2f", pJ / 1e6) << " |\n";
       if (std::abs(st - 5e-4) < 1e-12) {
         para << "At c0 = " << f("%.0f", c0) << " m/s and ST = 5e-4 s";
         for (const char* solver : {"sph", "foam", "paper-sph", "paper-flow3d"}) {
           const auto it = row.find(solver);
-          if (it != row.end()) para << ", " << solver_label(solver) << " " << f("%+.1f %%", 100. * it->second.second);
+          if (it != row.end()) para << ", " << solver_label(solver) << " " << f("%+.1f %%", 100. * it->second.err);
         }
         para << " from p_J. ";
       }

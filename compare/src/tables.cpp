@@ -120,7 +120,9 @@ Tables make_tables(const Inputs& in) {
   for (double st : very_short_times(s)) {
     for (const Record* r : in.runs()) {
       const double p = at_snapshot(*r, r->p_max, st);
-      if (std::isfinite(p)) T.very_short.push_back({r->solver, c0, st, p, pJ, p / pJ - 1., r->ct_s});
+      std::optional<double> ct;  // computing time to this ST, when the run records it
+      if (!r->ct.empty()) ct = at_snapshot(*r, r->ct, st);
+      if (std::isfinite(p)) T.very_short.push_back({r->solver, c0, st, p, pJ, p / pJ - 1., ct});
     }
     if (const auto pp = paper_panel(G.h0, G.v0, G.L, s.fluid.rho0, c0, st)) {
       T.very_short.push_back({"paper-sph", c0, st, pp->sph_pa, pJ, pp->sph_pa / pJ - 1., pp->sph_ct});
@@ -274,17 +276,12 @@ std::string markdown(const Inputs& in, const Tables& T) {
                              [&](const VeryShortRow& r) { return r.solver == n && r.st == st; });
       if (it == T.very_short.end()) o << " - |";
       else if (n == "analytic") o << " " << mpa(it->peak_pa) << " |";
-      else o << " " << mpa(it->peak_pa) << " (" << pct(it->rel_err) << ") |";
+      else o << " " << mpa(it->peak_pa) << " (" << pct(it->rel_err) << "), CT " << seconds(it->ct_s) << " s |";
     }
     o << "\n";
   }
-  o << "| CT [s] | |";
-  for (const auto& n : solvers) {
-    std::string ct = "-";
-    for (const auto& r : T.very_short)
-      if (r.solver == n && r.ct_s) ct = seconds(r.ct_s) + (n.rfind("paper", 0) == 0 ? " (to each ST)" : " (whole run)");
-    o << " " << ct << " |";
-  }
+  o << "\nCT: computing time from the start of the run to that ST (OpenFOAM: the solver's "
+       "ExecutionTime; the paper: its Figs. 2-3).";
   o << "\n\n";
 
   o << "## Wall pressure at the bed probe (y = " << num(s.probes.heights.front())

@@ -79,7 +79,7 @@ class RunWriter {
     series_ = file_.group("series");
     const std::size_t np = s.probes.heights.size();
     for (const char* name : {"t", "step", "dt", "p_max", "p_max_x", "p_max_y", "wall_force",
-                             "e_kinetic", "e_potential", "e_elastic"}) {
+                             "e_kinetic", "e_potential", "e_elastic", "ct"}) {
       cols_.emplace_back(series_.id(), name, 1);
     }
     probe_p_ = h5::Series(series_.id(), "probe_p", np);
@@ -88,12 +88,13 @@ class RunWriter {
     file_.flush();
   }
 
-  /// Append one sample of every series; returns the field peak it recorded.
-  FieldPeak sample(const Solver& S) {
+  /// Append one sample of every series (ct: computing time since the start
+  /// of the time loop [s]); returns the field peak it recorded.
+  FieldPeak sample(const Solver& S, double ct) {
     const FieldPeak f = S.field_peak();
     const Energy e = S.energy();
     const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
-                           wall_force(S, scene_), e.kinetic, e.potential, e.elastic};
+                           wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct};
     for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
     const double xp = probe_x(scene_);
     row_p_.clear();
@@ -244,7 +245,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
 
   auto observe = [&] {
     if (S.time() + tol >= static_cast<double>(k_sample) * dts) {
-      const FieldPeak f = out.sample(S);
+      const FieldPeak f = out.sample(S, elapsed());
       if (f.p > sum.peak.p) {
         sum.peak = f;
         sum.peak_time = S.time();

@@ -97,6 +97,11 @@ TEST(FoamReader, ReadsTheStraightRun) {
   // fieldMinMax row per step.
   EXPECT_EQ(r.steps, static_cast<long>(r.t.size()));
   EXPECT_GT(r.ct_s, 0.);
+  // Computing time at each sample from the solver log: never decreasing,
+  // and within the whole run's CT (which also counts meshing and set-up).
+  ASSERT_EQ(r.ct.size(), r.t.size());
+  for (std::size_t i = 1; i < r.ct.size(); ++i) EXPECT_GE(r.ct[i], r.ct[i - 1]);
+  EXPECT_LE(r.ct.back(), r.ct_s + 1.);
   EXPECT_NE(r.settings.find("compressibleInterFoam, cells 0.025 m, dt 5.36e-06 s, 1 rank"),
             std::string::npos)
       << r.settings;

@@ -56,6 +56,10 @@ TEST(SphReader, ReadsATinyRun) {
     EXPECT_EQ(f->size(), r.t.size());
   EXPECT_GT(r.steps, 0);
   EXPECT_GE(r.ct_s, 0.);
+  // Computing time at each sample: never decreasing, within the run's CT.
+  ASSERT_EQ(r.ct.size(), r.t.size());
+  for (std::size_t i = 1; i < r.ct.size(); ++i) EXPECT_GE(r.ct[i], r.ct[i - 1]);
+  EXPECT_LE(r.ct.back(), r.ct_s);
   EXPECT_NE(r.settings.find("d0 = 0.05"), std::string::npos) << r.settings;
   ASSERT_EQ(r.snapshots.size(), 1u);  // run.snapshot_times = [1e-4]
   EXPECT_NEAR(r.snapshots[0].t, 1e-4, 1e-5);

@@ -37,7 +37,8 @@ struct Record {
   std::vector<double> wall_force;           ///< gauge-pressure force on the wall per width [N/m], at t
   std::vector<double> water_volume;         ///< water volume per width [m2] at t (OpenFOAM); empty for SPH
   std::vector<Snapshot> snapshots;
-  double ct_s = 0.;
+  std::vector<double> ct;                   ///< computing time from the run's start at t [s]; empty if not recorded
+  double ct_s = 0.;                         ///< computing time of the whole run [s]
   long steps = 0;
   std::string settings;                     ///< solver settings in words
 };

@@ -35,7 +35,7 @@ struct Inputs {
 struct VeryShortRow {
   std::string solver;  ///< sph, foam, paper-sph, paper-flow3d, analytic
   double c0 = 0., st = 0., peak_pa = 0., pj_pa = 0., rel_err = 0.;
-  std::optional<double> ct_s;  ///< computing time of the run [s], when known
+  std::optional<double> ct_s;  ///< computing time from the run's start to st [s], when recorded
 };
 
 /// Bed-probe wall pressure of one series against another over a window.
