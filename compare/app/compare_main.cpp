@@ -2,7 +2,7 @@
 /// \brief The `compare` command:
 ///   compare report SCENE [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
 ///   compare check --tolerances FILE DIR...
-///   compare summary SCENE_DIR... --out DIR
+///   compare summary SCENE_DIR... --out DIR [--targets FILE.toml]
 ///   compare metrics SCENE --sph RUN.h5
 #include <cmath>
 #include <cstdio>
@@ -31,7 +31,7 @@ void usage(std::FILE* f) {
                "         tables (CSV, Markdown) and figures of one scene's runs beside the references\n"
                "       compare check --tolerances FILE.toml DIR...\n"
                "         the tables in each results DIR against the tolerances; exit 1 naming each row outside\n"
-               "       compare summary SCENE_DIR... --out DIR\n"
+               "       compare summary SCENE_DIR... --out DIR [--targets FILE.toml]\n"
                "         DIR/REPORT.md and the combined tables from the scene folders report wrote\n"
                "       compare metrics SCENE.toml [--set table.key=value]... --sph RUN.h5\n"
                "         the very-short-term figures of one SPH run, as text\n");
@@ -105,11 +105,12 @@ int check(const std::vector<std::string>& args) {
 
 int summary(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> dirs;
-  std::string out;
+  std::string out, targets;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw std::invalid_argument("--out needs a folder");
-      out = args[++i];
+    if (args[i] == "--out" || args[i] == "--targets") {
+      if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
+      (args[i] == "--out" ? out : targets) = args[i + 1];
+      ++i;
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw std::invalid_argument("unknown option " + args[i]);
     } else {
@@ -120,7 +121,7 @@ int summary(const std::vector<std::string>& args) {
     usage(stderr);
     return 2;
   }
-  impact::compare::write_summary(dirs, out);
+  impact::compare::write_summary(dirs, out, targets);
   std::printf("compare: %s/REPORT.md written from %zu scene(s)\n", out.c_str(), dirs.size());
   return 0;
 }

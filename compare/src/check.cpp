@@ -96,12 +96,31 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
   for (const fs::path& dir : dirs) {
     if (const toml::table* vs = tol["very_short"].as_table()) {
       const Csv c = read_csv(dir / "very_short.csv");
+      // Optional selection of the STs to check: st = [3e-4, 5e-4]
+      std::vector<double> sts;
+      if (const toml::node* sn = vs->get("st")) {
+        const toml::array* a = sn->as_array();
+        if (!a) throw ReadError(tf + ": very_short.st must be an array of times");
+        for (const auto& e : *a) {
+          const auto v = e.value<double>();
+          if (!v) throw ReadError(tf + ": very_short.st must hold numbers");
+          sts.push_back(*v);
+        }
+      }
+      auto selected = [&](double st) {
+        if (sts.empty()) return true;
+        for (double t : sts)
+          if (std::abs(t - st) <= 1e-9 * t) return true;
+        return false;
+      };
       // peak by (solver, c0, st)
       std::map<std::tuple<std::string, double, double>, std::pair<double, double>> peak;
       for (const auto& r : c.rows)
-        peak[{r[c.col("solver")], number(c, r, "c0"), number(c, r, "st")}] = {number(c, r, "peak_pa"), number(c, r, "pj_pa")};
+        if (selected(number(c, r, "st")))
+          peak[{r[c.col("solver")], number(c, r, "c0"), number(c, r, "st")}] = {number(c, r, "peak_pa"), number(c, r, "pj_pa")};
       for (auto&& [key, node] : *vs) {
         const std::string k(key.str());
+        if (k == "st") continue;
         const double lim = limit(node, tf + ": very_short." + k);
         int n = 0;
         if (k == "sph-foam") {
@@ -117,7 +136,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
           }
         } else if (k == "sph" || k == "foam") {
           for (const auto& r : c.rows) {
-            if (r[c.col("solver")] != k) continue;
+            if (r[c.col("solver")] != k || !selected(number(c, r, "st"))) continue;
             char d[96];
             std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), number(c, r, "c0"), number(c, r, "st"));
             record(fmt_row(dir, "very_short.csv", d), std::abs(number(c, r, "rel_err")), lim);

@@ -41,7 +41,7 @@ const char* solver_label(const std::string& s) {
 
 }  // namespace
 
-void write_summary(const std::vector<fs::path>& dirs, const fs::path& out) {
+void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const fs::path& targets) {
   struct Scene {
     std::string name;
     fs::path dir;
@@ -126,6 +126,19 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out) {
     for (const auto& p : fields)
       md << "![" << s.name << " " << p.filename().string() << "](" << rel_path(p, out) << ")\n\n";
     md << "Tables: [" << s.name << "/tables.md](" << rel_path(s.dir / "tables.md", out) << ")\n\n";
+  }
+
+  // Targets.
+  if (!targets.empty()) {
+    const auto results = check(targets, dirs);
+    int miss = 0;
+    for (const auto& r : results) miss += !r.pass;
+    md << "## Against the targets\n\n" << results.size() - miss << " of " << results.size()
+       << " comparisons meet the targets of `" << targets.filename().string()
+       << "` (each number is justified in that file)" << (miss ? "; these miss:" : ".") << "\n\n";
+    for (const auto& r : results)
+      if (!r.pass) md << "- " << r.what << " = " << f("%.4g", r.value) << " (target " << f("%.4g", r.limit) << ")\n";
+    md << "\n";
   }
 
   // Wall pressure at the bed probe.

@@ -21,7 +21,7 @@ struct CheckResult {
 /// \brief Compare the very_short.csv and wall_agreement.csv of each results
 ///        folder against the tolerance file. Tolerance keys (all optional):
 ///        [very_short] sph, foam (|rel_err|), sph-foam (|p_sph - p_foam| / p_J at
-///        the same c0 and ST); [wall_agreement.<window>] <pair> = { rms, peak }.
+///        the same c0 and ST), st (the STs to check; default all); [wall_agreement.<window>] <pair> = { rms, peak }.
 ///        A key with no row to check fails (missing data never passes).
 ///        Throws ReadError for a malformed tolerance file or table.
 [[nodiscard]] std::vector<CheckResult> check(const std::filesystem::path& tolerances,

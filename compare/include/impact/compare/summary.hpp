@@ -11,8 +11,11 @@ namespace impact::compare {
 
 /// \brief Read the tables `compare report` wrote in each scene folder and
 ///        write out/REPORT.md, out/very_short.csv and out/wall_agreement.csv
-///        (all scenes' rows, with a scene column first). Throws ReadError
-///        naming a missing or malformed table.
-void write_summary(const std::vector<std::filesystem::path>& scene_dirs, const std::filesystem::path& out);
+///        (all scenes' rows, with a scene column first). With a targets
+///        file (the tolerance format of `check`), REPORT.md also lists how
+///        many comparisons meet it and each one that misses. Throws
+///        ReadError naming a missing or malformed table.
+void write_summary(const std::vector<std::filesystem::path>& scene_dirs, const std::filesystem::path& out,
+                   const std::filesystem::path& targets = {});
 
 }  // namespace impact::compare
