@@ -117,6 +117,13 @@ sph-foam = { rms = 0.001 }
   EXPECT_EQ(fails, 2);
   EXPECT_EQ(res.size(), 2u + 2u + 2u + 2u + 1u);
 
+  // Selecting one ST checks that ST's rows only.
+  write(dir / "tol_st.toml", "[very_short]\nst = [3.0e-4]\nfoam = 0.05\n");
+  const auto res_st = compare::check(dir / "tol_st.toml", {dir});
+  ASSERT_EQ(res_st.size(), 1u);
+  EXPECT_FALSE(res_st[0].pass);
+  EXPECT_NE(res_st[0].what.find("ST = 0.0003 s"), std::string::npos) << res_st[0].what;
+
   // A tolerance for data that is not there fails rather than passes.
   write(dir / "tol2.toml", "[wall_agreement.relief]\nsph-nothing = { rms = 1.0 }\n");
   const auto res2 = compare::check(dir / "tol2.toml", {dir});
