@@ -1,6 +1,6 @@
 /// \file compare_main.cpp
 /// \brief The `compare` command:
-///   compare report SCENE [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
+///   compare [report] SCENE [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
 ///   compare check --tolerances FILE DIR...
 ///   compare summary SCENE_DIR... --out DIR [--targets FILE.toml]
 ///   compare metrics SCENE --sph RUN.h5
@@ -26,7 +26,7 @@ namespace {
 
 void usage(std::FILE* f) {
   std::fprintf(f,
-               "usage: compare report SCENE.toml [--set table.key=value]... [--sph RUN.h5] [--foam CASE_DIR] --out DIR\n"
+               "usage: compare [report] SCENE.toml [--set table.key=value]... [--sph RUN.h5] [--foam CASE_DIR] --out DIR\n"
                "                      [--no-figures]\n"
                "         tables (CSV, Markdown) and figures of one scene's runs beside the references\n"
                "       compare check --tolerances FILE.toml DIR...\n"
@@ -201,6 +201,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (args[0] == "report") return report(args);
+    if (args[0].ends_with(".toml")) {  // compare SCENE ... is report
+      std::vector<std::string> a{"report"};
+      a.insert(a.end(), args.begin(), args.end());
+      return report(a);
+    }
     if (args[0] == "check") return check(args);
     if (args[0] == "metrics") return metrics(args);
     if (args[0] == "summary") return summary(args);

@@ -33,6 +33,9 @@ Record read_sph(const std::filesystem::path& file) {
     r.p_max_y = h5::read(root, "series/p_max_y");
     r.wall_force = h5::read(root, "series/wall_force");
     if (f.exists("series/ct")) r.ct = h5::read(root, "series/ct");
+    r.e_kinetic = h5::read(root, "series/e_kinetic");
+    r.e_potential = h5::read(root, "series/e_potential");
+    r.e_elastic = h5::read(root, "series/e_elastic");
     std::vector<hsize_t> dims;
     const std::vector<double> pp = h5::read(root, "series/probe_p", &dims);
     const std::size_t nt = r.t.size(), np = r.heights.size();

@@ -260,6 +260,20 @@ std::string markdown(const Inputs& in, const Tables& T) {
     o << "- " << solver_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
       << " s, " << r->steps << " steps; `" << r->source << "`\n";
   if (in.runs().empty()) o << "- no solver run given: references only\n";
+  for (const Record* r : in.runs()) {
+    if (r->e_kinetic.size() == r->t.size() && r->t.size() > 1) {
+      auto E = [&](std::size_t i) { return r->e_kinetic[i] + r->e_potential[i] + r->e_elastic[i]; };
+      const std::size_t n = r->t.size() - 1;
+      o << "- " << solver_name(r->solver) << " energy budget: kinetic + potential + elastic "
+        << fmt("%.6g", E(0)) << " J/m at t = 0, " << fmt("%.6g", E(n)) << " J/m at " << fmt("%.3g", r->t[n])
+        << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << fmt("%.4g", r->e_elastic[n]) << " J/m)\n";
+    }
+    if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
+      const double v0 = s.geometry.h0 * s.geometry.L;
+      o << "- " << solver_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
+        << " of h0 L at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
+    }
+  }
   o << "\n## Very short term: peak of the pressure field p_p [MPa] (error against p_J)\n\n";
   std::vector<std::string> solvers;
   for (const auto& r : T.very_short)
@@ -370,7 +384,23 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
        << ",\"" << r->source << "\"\n";
   write_file(dir / "runs.csv", ru.str());
 
-  for (const Record* r : in.runs()) write_file(dir / ("wall_pressure_" + r->solver + ".csv"), wall_pressure_csv(*r));
+  for (const Record* r : in.runs()) {
+    write_file(dir / ("wall_pressure_" + r->solver + ".csv"), wall_pressure_csv(*r));
+    std::ostringstream ts;  // the run's other time series
+    const bool energy = r->e_kinetic.size() == r->t.size();
+    const bool volume = r->water_volume.size() == r->t.size();
+    ts << "t,p_max,p_max_x,p_max_y,wall_force" << (energy ? ",e_kinetic,e_potential,e_elastic" : "")
+       << (volume ? ",water_volume" : "") << (r->ct.size() == r->t.size() ? ",ct" : "") << "\n";
+    for (std::size_t i = 0; i < r->t.size(); ++i) {
+      ts << num(r->t[i]) << "," << num(r->p_max[i]) << "," << num(r->p_max_x[i]) << "," << num(r->p_max_y[i]) << ","
+         << num(r->wall_force[i]);
+      if (energy) ts << "," << num(r->e_kinetic[i]) << "," << num(r->e_potential[i]) << "," << num(r->e_elastic[i]);
+      if (volume) ts << "," << num(r->water_volume[i]);
+      if (r->ct.size() == r->t.size()) ts << "," << num(r->ct[i]);
+      ts << "\n";
+    }
+    write_file(dir / ("series_" + r->solver + ".csv"), ts.str());
+  }
   write_file(dir / "wall_pressure_acoustic.csv", wall_pressure_csv(in.acoustic));
   write_file(dir / "tables.md", markdown(in, T));
 }

@@ -88,7 +88,8 @@ struct Tables {
 
 /// \brief Write the tables into dir: very_short.csv, wall_agreement.csv,
 ///        wall_impulse.csv, short_term.csv, long_term.csv, runs.csv (each run's
-///        settings and CT),
+///        settings and CT), series_<solver>.csv (field peak, wall force, energy
+///        or water volume, CT at each t),
 ///        wall_pressure_<solver>.csv for each series and tables.md. Each file
 ///        is written whole or not at all (temporary name, then rename).
 void write_tables(const Inputs& in, const Tables& t, const std::filesystem::path& dir);
