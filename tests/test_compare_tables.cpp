@@ -10,6 +10,7 @@
 
 #include "impact/compare/check.hpp"
 #include "impact/compare/reference.hpp"
+#include "impact/compare/summary.hpp"
 #include "impact/compare/tables.hpp"
 #include "impact/scene/scene.hpp"
 
@@ -149,5 +150,24 @@ TEST(Check, RefusesAMalformedToleranceFileNamingIt) {
   write(dir / "ok.toml", "[very_short]\nsph = 0.1\n");
   write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\nsph,1400,0.0003,1\n");
   EXPECT_THROW((void)compare::check(dir / "ok.toml", {dir}), compare::ReadError);  // truncated row
+  fs::remove_all(dir);
+}
+
+TEST(Summary, CollectsEveryScenesRowsAndListsTheMissedTargets) {
+  const scene::Scene s = strip();
+  const fs::path dir = temp_dir("summary"), scene_dir = dir / "strip";
+  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.06));
+  compare::write_tables(in, compare::make_tables(in), scene_dir);
+  write(dir / "targets.toml", "[very_short]\nst = [5.0e-4]\nsph = 0.01\nfoam = 0.05\n");
+  compare::write_summary({scene_dir}, dir, dir / "targets.toml");
+  const compare::Csv own = compare::read_csv(scene_dir / "very_short.csv");
+  const compare::Csv all = compare::read_csv(dir / "very_short.csv");
+  EXPECT_EQ(all.columns.front(), "scene");
+  EXPECT_EQ(all.rows.size(), own.rows.size());
+  std::ifstream f(dir / "REPORT.md");
+  const std::string report((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("## Very short term"), std::string::npos);
+  EXPECT_NE(report.find("1 of 2 comparisons meet the targets"), std::string::npos) << report;
+  EXPECT_NE(report.find("foam c0 = 1400, ST = 0.0005 s"), std::string::npos);
   fs::remove_all(dir);
 }
