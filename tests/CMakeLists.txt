@@ -44,3 +44,16 @@ set_tests_properties(compare_cli_bad_input PROPERTIES LABELS unit)
 add_subdirectory(foam)
 add_subdirectory(compare)
 add_subdirectory(regression)
+
+# Every public header compiles on its own (includes what it uses).
+file(GLOB _impact_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/*/include/impact/*/*.hpp")
+set(_header_sources "")
+foreach(_h IN LISTS _impact_headers)
+  string(MAKE_C_IDENTIFIER "${_h}" _id)
+  set(_src "${CMAKE_CURRENT_BINARY_DIR}/headers/${_id}.cpp")
+  file(CONFIGURE OUTPUT "${_src}" CONTENT "#include \"${_h}\"\n")
+  list(APPEND _header_sources "${_src}")
+endforeach()
+add_library(impact_header_check OBJECT ${_header_sources})
+target_link_libraries(impact_header_check PRIVATE impact::sph impact::compare impact::scene impact::h5
+  impact::foam_settings impact::warnings)
