@@ -52,18 +52,19 @@ const Snapshot* snapshot_at(const Record& r, double t, double tol) {
 }
 
 /// Water only (SPH fluid particles, OpenFOAM cells with alpha >= 0.5) within
-/// the plotted window; returns the peak pressure of the water.
-double field_data(const Snapshot& s, double x0, const fs::path& file) {
+/// the plotted window; returns the highest and lowest pressure of the water.
+std::pair<double, double> field_data(const Snapshot& s, double x0, const fs::path& file) {
   std::ostringstream o;
   o << "# x[m] y[m] p[MPa]\n";
-  double pp = -1e300;
+  double pp = -1e300, lo = 1e300;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     if (s.type[i] != 0) continue;
     pp = std::max(pp, s.p[i]);
+    lo = std::min(lo, s.p[i]);
     if (s.x[i] >= x0) o << g(s.x[i]) << " " << g(s.y[i]) << " " << g(s.p[i] / 1e6) << "\n";
   }
   write_file(file, o.str());
-  return pp;
+  return {pp, lo};
 }
 
 void run_gnuplot(const fs::path& script) {
@@ -168,31 +169,40 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
   // Pressure field at each snapshot time: SPH left, OpenFOAM right, one colour scale.
   const double x0 = std::max(0., s.geometry.L - 2.), ytop = s.geometry.h0 + 0.15;
   for (double st : s.run.snapshot_times) {
-    struct Panel { const Record* r; const Snapshot* sn; double pp; double d; };
+    struct Panel { const Record* r; const Snapshot* sn; double pp, lo, d; };
     std::vector<Panel> panels;
     for (const Record* r : in.runs()) {
       const double tol = r->t.size() > 1 ? 0.5 * (r->t[1] - r->t[0]) : 1e-9;
       const Snapshot* sn = snapshot_at(*r, st, tol);
       if (!sn) continue;
       const double d = r->solver == "sph" ? s.sph.d0 : s.foam.cell;
-      const double pp = field_data(*sn, x0, data / ("field_" + r->solver + "_" + g(st) + ".dat"));
-      panels.push_back({r, sn, pp, d});
+      const auto [pp, lo] = field_data(*sn, x0, data / ("field_" + r->solver + "_" + g(st) + ".dat"));
+      panels.push_back({r, sn, pp, lo, d});
     }
     if (panels.empty()) continue;
-    double hi = pJ;
-    for (const auto& p : panels) hi = std::max(hi, p.pp);
+    // One scale for both panels: from the lowest water pressure (tension
+    // shown down to -p_J) to the highest, p_J at least.
+    double hi = pJ, lo = -0.1 * pJ;
+    for (const auto& p : panels) {
+      hi = std::max(hi, p.pp);
+      lo = std::min(lo, std::max(p.lo, -pJ));
+    }
     const std::string png = "field_" + g(st) + ".png";
     std::ostringstream gp;
     gp << "set terminal pngcairo size " << 900 * panels.size() << ",400 font 'Sans,11'\nset output '" << png << "'\n"
        << "set multiplot layout 1," << panels.size() << " title '" << title << ": pressure field at ST = " << g(st) << " s'\n"
        << "set xrange [" << g(x0) << ":" << g(s.geometry.L) << "]\nset yrange [0:" << g(ytop) << "]\n"
        << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset cblabel 'p [MPa]'\n"
-       << "set cbrange [" << g(-0.25 * pJ / 1e6) << ":" << g(hi / 1e6) << "]\n"
-       << "set palette defined (0 '#313695', 0.2 '#74add1', 0.35 '#e0f3f8', 0.55 '#fee090', 0.8 '#f46d43', 1 '#a50026')\n"
-       << "set style fill solid noborder\n";
+       << "set cbrange [" << g(lo / 1e6) << ":" << g(hi / 1e6) << "]\n"
+       // diverging palette with white at p = 0
+       << "set palette defined (" << g(lo / 1e6) << " '#313695', " << g(0.5 * lo / 1e6) << " '#74add1', 0 '#f7f7f7', "
+       << g(0.35 * hi / 1e6) << " '#fee090', " << g(0.7 * hi / 1e6) << " '#f46d43', " << g(hi / 1e6) << " '#a50026')\n"
+       << "set style fill solid noborder\n"
+       << "set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb '#c8c8c8' fs solid noborder\n";
     for (const auto& p : panels) {
       gp << "set title '" << label(p.r->solver) << ", p_p = " << g(std::round(p.pp / 1e4) / 1e2) << " MPa ("
-         << g(std::round(1e3 * p.pp / pJ) / 10.) << " % of p_J), CT " << g(std::round(p.r->ct_s)) << " s'\n"
+         << g(std::round(1e3 * p.pp / pJ) / 10.) << " % of p_J), lowest " << g(std::round(p.lo / 1e4) / 1e2 + 0.)
+         << " MPa, CT " << g(std::round(p.r->ct_s)) << " s'\n"
          << "plot 'data/field_" << p.r->solver << "_" << g(st) << ".dat' u 1:2:(" << g(0.5 * p.d) << "):("
          << g(0.5 * p.d) << "):3 w boxxy lc palette notitle\n";
     }
