@@ -31,6 +31,18 @@ TEST(Reference, TaitShockSatisfiesRankineHugoniot) {
   }
 }
 
+TEST(Reference, LinearEosShockSatisfiesRankineHugoniot) {
+  for (double c0 : {700., 1400.}) {
+    const double rho0 = 1000., v0 = 10.;
+    const TaitShock s = linear_stopping_shock(rho0, c0, v0);
+    // Mass and momentum across the shock, and rho = rho0 + p / c0^2 behind it.
+    EXPECT_NEAR(s.rho * s.speed, rho0 * (s.speed + v0), 1e-9 * s.rho * s.speed);
+    EXPECT_NEAR(s.p, rho0 * (s.speed + v0) * v0, 1e-9 * s.p);
+    EXPECT_NEAR(s.rho, rho0 + s.p / (c0 * c0), 1e-9 * s.rho);
+    EXPECT_NEAR(s.p / (rho0 * c0 * v0), 1. + v0 / (2. * c0), std::pow(v0 / c0, 2));
+  }
+}
+
 TEST(Reference, AcousticSeriesStartsAtJoukowskyBelowTheSurface) {
   const double h0 = 0.5, c0 = 1400., pJ = 1.4e7;
   const double t = 0.01 * h0 / c0;

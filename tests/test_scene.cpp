@@ -133,6 +133,10 @@ TEST(Scene, ProbesAndTimesChecked) {
             std::string::npos);
   EXPECT_NE(error_of(kMinimal + "[foam]\nsolver = \"simpleFoam\"\n").find("[foam] solver"),
             std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[foam]\nwall_ramp_cells = -1\n").find("[foam] wall_ramp_cells = -1"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[foam]\nwall_ramp_cells = 1.5\n").find("[foam] wall_ramp_cells"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(kMinimal, "end_time = 1e-3", "end_time = 1e-3\nsnapshot_times = [2e-3]"))
                 .find("[run] snapshot_times"),
             std::string::npos);

@@ -134,7 +134,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
     out.push_back(fig / "wall_pressure.png");
   }
 
-  // Field peak against p_J and the Tait plateau.
+  // Field peak against p_J and the stopping shock of each solver's water.
   if (!in.runs().empty()) {
     const auto shock = tait_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0, s.fluid.gamma);
     std::ostringstream paper;
@@ -154,7 +154,9 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
        << ": peak of the pressure field'\nset grid\nset xlabel 't [ms]'\nset ylabel 'p_{max} / p_J'\n"
        << "set xrange [0:" << g(1e3 * t_end) << "]\nset yrange [0:1.4]\nset key bottom left\n"
        << "plot 1 w l lw 1.5 lc rgb '#000000' t 'p_J', " << g(shock.p / pJ)
-       << " w l dt 2 lc rgb '#555555' t 'Tait plateau (Rankine-Hugoniot)'";
+       << " w l dt 2 lc rgb '#1f77b4' t 'stopping shock, Tait (SPH water)', "
+       << g(linear_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0).p / pJ)
+       << " w l dt 3 lc rgb '#d62728' t 'stopping shock, linear EOS (OpenFOAM water)'";
     for (const Record* r : in.runs())
       gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '" << label(r->solver) << "'";
     if (any_paper)

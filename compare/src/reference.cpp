@@ -32,6 +32,12 @@ TaitShock tait_stopping_shock(double rho0, double c0, double v0, double gamma) {
   return {rho0 * (s + v0) * v0, rho0 * (s + v0) / s, s};
 }
 
+TaitShock linear_stopping_shock(double rho0, double c0, double v0) {
+  if (!(rho0 > 0. && c0 > 0. && v0 >= 0.)) throw std::invalid_argument("linear_stopping_shock: need rho0, c0 > 0, v0 >= 0");
+  const double s = 0.5 * (-v0 + std::sqrt(v0 * v0 + 4. * c0 * c0));
+  return {rho0 * (s + v0) * v0, rho0 * (s + v0) / s, s};
+}
+
 double acoustic_wall_pressure(double y, double t, double h0, double c0, double pJ) {
   return acoustic_wall_pressure(std::vector<double>{y}, t, h0, c0, pJ).front();
 }

@@ -110,8 +110,10 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   }
   md << "\n" << para.str()
      << "In the continuum the front keeps p_J wherever the surface rarefaction has not reached it, so "
-        "a peak below p_J is numerical diffusion of the front and one above it the Tait fluid's own "
-        "jump (+1.4 % at 1400 m/s, +2.9 % at 700 m/s) plus overshoot.\n\n";
+        "a peak below p_J is numerical diffusion of the front, and one above it the jump of the solver's "
+        "own equation of state (SPH's Tait water: about p_J (1 + (gamma + 1) v0 / (4 c0)), +1.4 % at "
+        "1400 m/s, +2.9 % at 700 m/s; OpenFOAM's linear perfectFluid: about p_J (1 + v0 / (2 c0)), "
+        "+0.36 % and +0.72 %) plus overshoot.\n\n";
   for (const auto& s : scenes) {
     md << "### " << s.name << "\n\n";
     for (const char* fig : {"wall_pressure.png", "field_peak.png"})

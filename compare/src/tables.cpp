@@ -249,13 +249,15 @@ std::string markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
   const double pJ = s.p_J();
   const auto shock = tait_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0, s.fluid.gamma);
+  const auto linear = linear_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0);
   std::ostringstream o;
   o << "# " << s.name << ": tables\n\n";
   o << "Scene file `" << in.scene_file << "`: h0 = " << num(s.geometry.h0) << " m, v0 = "
     << num(s.geometry.v0) << " m/s, L = " << num(s.geometry.L) << " m, c0 = " << num(s.fluid.c0)
     << " m/s, rho0 = " << num(s.fluid.rho0) << " kg/m3; p_J = rho0 c0 v0 = " << mpa(pJ)
-    << " MPa; the Tait fluid's own plateau (Rankine-Hugoniot) " << mpa(shock.p) << " MPa ("
-    << pct(shock.p / pJ - 1.) << "). Pressures are gauge.\n\n";
+    << " MPa. The jump that stops each solver's fluid (Rankine-Hugoniot): " << mpa(shock.p) << " MPa ("
+    << pct(shock.p / pJ - 1.) << ") for SPH's Tait water, " << mpa(linear.p) << " MPa (" << pct(linear.p / pJ - 1.)
+    << ") for OpenFOAM's linear perfectFluid. Pressures are gauge.\n\n";
   for (const Record* r : in.runs())
     o << "- " << solver_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
       << " s, " << r->steps << " steps; `" << r->source << "`\n";

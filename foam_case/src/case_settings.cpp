@@ -92,8 +92,11 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   put("waterR", num(c.water_R), "perfectFluid R = c0^2/TAmb, psi = 1/(R T) = 1/c0^2");
   put("waterRho0", num(c.water_rho0), "perfectFluid rho0 = rho0 - pAmb/c0^2, so rho(pAmb) = rho0");
   put("waterMu", num(f.rho0 * f.nu), "dynamic viscosity rho0 nu [Pa s]");
-  put("UWater", "(" + num(g.v0) + " 0 0)", "initial water velocity");
-  put("gVector", "(0 " + num(s.physics.gravity ? -f.g : 0.) + " 0)", "");
+  auto vec = [](double x, double y) { return std::string("(").append(num(x)).append(" ").append(num(y)).append(" 0)"); };
+  put("UWater", vec(g.v0, 0.), "initial water velocity");
+  put("wallRamp", num(s.foam.wall_ramp_cells * c.dx),
+      "initial velocity ramps from 0 at the wall face to v0 over this distance [m]; 0 = none");
+  put("gVector", vec(0., s.physics.gravity ? -f.g : 0.), "");
   o << "\n// Mesh: 0 <= x <= L, 0 <= y <= h0 + airLayer, one cell thick\n";
   put("cell", num(c.dx), "square cell size [m]");
   put("airLayer", num(s.foam.air_layer), "air above the still-water level [m]");

@@ -198,6 +198,10 @@ void validate(const Scene& s) {
   check_range(w("foam", "cell"), s.foam.cell, 0., s.geometry.h0 / 2.);
   check_range(w("foam", "air_layer"), s.foam.air_layer, 0., 100.);
   check_range(w("foam", "dt"), s.foam.dt, 0., s.run.end_time, false);
+  if (s.foam.wall_ramp_cells < 0 || s.foam.wall_ramp_cells > 20) {
+    throw SceneError(w("foam", "wall_ramp_cells") + " = " + std::to_string(s.foam.wall_ramp_cells) +
+                     ": out of range, allowed 0 to 20 cells");
+  }
   if (s.foam.solver != "compressibleInterFoam" && s.foam.solver != "interFoam") {
     throw SceneError(w("foam", "solver") + " = \"" + s.foam.solver +
                      "\": allowed \"compressibleInterFoam\" or \"interFoam\"");
@@ -320,6 +324,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("cell", s.foam.cell);
     r.get("air_layer", s.foam.air_layer);
     r.get("dt", s.foam.dt);
+    r.get("wall_ramp_cells", s.foam.wall_ramp_cells);
     r.get("solver", s.foam.solver);
     r.reject_unknown();
   }

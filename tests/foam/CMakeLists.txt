@@ -14,7 +14,7 @@ find_program(IMPACT_COMPRESSIBLE_INTER_FOAM compressibleInterFoam)
 if(IMPACT_COMPRESSIBLE_INTER_FOAM)
   # Allrun finds foam-settings in $IMPACT_BUILD_DIR/foam_case/
   set(_foam_env "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/..")
-  foreach(_t coarse parallel failure)
+  foreach(_t coarse parallel failure ramp)
     add_test(NAME foam_case_${_t}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_case_${_t}.sh
               ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}

@@ -90,6 +90,7 @@ TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
   EXPECT_EQ(number(e, "nx"), std::round(s.geometry.L / s.foam.cell));
   EXPECT_EQ(number(e, "ny"), std::round((s.geometry.h0 + s.foam.air_layer) / s.foam.cell));
   expect_rel(number(e, "zThick"), s.foam.cell);
+  EXPECT_EQ(number(e, "wallRamp"), s.foam.wall_ramp_cells * s.foam.cell);
   // Fixed time step and end time: whole steps, within half a step of the scene.
   const double dt = number(e, "deltaT");
   expect_rel(dt, s.foam_dt());

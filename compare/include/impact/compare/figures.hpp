@@ -13,7 +13,7 @@ namespace impact::compare {
 
 /// \brief Write into dir/figures/: wall_pressure.png (bed and mid-depth wall
 ///        pressure vs t: SPH, OpenFOAM, acoustic series), field_peak.png
-///        (field peak vs t with p_J and the Tait plateau), and
+///        (field peak vs t with p_J and the stopping shock of each water), and
 ///        field_<ST>.png for each snapshot time both runs hold (pressure
 ///        field, SPH left, OpenFOAM right, one colour scale), with the
 ///        gnuplot scripts and data that make them. Returns the PNG paths.

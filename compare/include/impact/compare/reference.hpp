@@ -21,6 +21,12 @@ struct TaitShock {
 };
 [[nodiscard]] TaitShock tait_stopping_shock(double rho0, double c0, double v0, double gamma);
 
+/// \brief The same jump for the linear equation of state rho = rho0 + p / c0^2
+///        (OpenFOAM's perfectFluid water): the shock speed s solves
+///        s (s + v0) = c0^2, so p = rho0 v0 (v0 + sqrt(v0^2 + 4 c0^2)) / 2,
+///        about p_J (1 + v0 / (2 c0)).
+[[nodiscard]] TaitShock linear_stopping_shock(double rho0, double c0, double v0);
+
 /// \brief Linear-acoustic wall pressure after the sudden stop of a strip of
 ///        depth h0 (rigid bed at y = 0, free surface p = 0 at y = h0):
 ///        p(y, t) = p_J sum_n a_n cos(k_n y) J0(k_n c0 t), k_n = (n + 1/2) pi / h0,

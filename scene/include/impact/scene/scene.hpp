@@ -95,6 +95,11 @@ struct Foam {
   double cell = 0.01;        ///< square cell size [m]
   double air_layer = 0.5;    ///< air above the still-water level [m]
   double dt = 0.;            ///< fixed time step [s]; 0 = 0.3 cell / c0
+  /// Initial water velocity ramped from 0 at the wall face to v0 over this
+  /// many cells (0 = the sudden stop as posed). The scheme rings on the t = 0
+  /// velocity jump at the wall (a 1.23 p_J start-up spike at 0.01 m cells);
+  /// a 3-cell ramp removes it at the cost of 1.5 cells of the layer's momentum.
+  int wall_ramp_cells = 0;
   std::string solver = "compressibleInterFoam";
 };
 
