@@ -2,16 +2,7 @@
 # and writes no run file.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(expect_failure label pattern)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "${label}: expected a non-zero exit")
-  endif()
-  if(NOT err MATCHES "${pattern}")
-    message(FATAL_ERROR "${label}: stderr does not match '${pattern}':\n${err}")
-  endif()
-  message(STATUS "${label}: exit ${rc}: ${err}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 expect_failure("missing file" "no-such.toml: cannot open"
   ${SPH} run ${WORK}/no-such.toml --out ${WORK}/out)
 file(WRITE ${WORK}/bad.toml "[geometry]\nh0 = 0.5\nv0 = 10.0\nL = 4.0\n[fluid]\nrho0 = 1000.0\nc0 = -5.0\n[run]\nend_time = 1e-3\n[probes]\nheights = [0.01]\n")

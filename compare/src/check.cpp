@@ -19,6 +19,15 @@ std::size_t Csv::col(const std::string& name) const {
   throw ReadError(source + ": no column '" + name + "'");
 }
 
+double Csv::number(const std::vector<std::string>& row, const std::string& name) const {
+  const std::string& s = row[col(name)];
+  if (s.empty()) return std::nan("");
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') throw ReadError(source + ": '" + s + "' in column " + name + " is not a number");
+  return v;
+}
+
 Csv read_csv(const fs::path& file) {
   std::ifstream f(file);
   if (!f) throw ReadError(file.string() + ": cannot open");
@@ -55,15 +64,6 @@ Csv read_csv(const fs::path& file) {
 }
 
 namespace {
-
-double number(const Csv& c, const std::vector<std::string>& row, const std::string& col) {
-  const std::string& s = row[c.col(col)];
-  if (s.empty()) return std::nan("");
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') throw ReadError(c.source + ": '" + s + "' in column " + col + " is not a number");
-  return v;
-}
 
 double limit(const toml::node& n, const std::string& where) {
   if (auto v = n.value<double>(); v && *v >= 0.) return *v;
@@ -116,8 +116,8 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
       // peak by (solver, c0, st)
       std::map<std::tuple<std::string, double, double>, std::pair<double, double>> peak;
       for (const auto& r : c.rows)
-        if (selected(number(c, r, "st")))
-          peak[{r[c.col("solver")], number(c, r, "c0"), number(c, r, "st")}] = {number(c, r, "peak_pa"), number(c, r, "pj_pa")};
+        if (selected(c.number(r, "st")))
+          peak[{r[c.col("solver")], c.number(r, "c0"), c.number(r, "st")}] = {c.number(r, "peak_pa"), c.number(r, "pj_pa")};
       for (auto&& [key, node] : *vs) {
         const std::string k(key.str());
         if (k == "st") continue;
@@ -136,10 +136,10 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
           }
         } else if (k == "sph" || k == "foam") {
           for (const auto& r : c.rows) {
-            if (r[c.col("solver")] != k || !selected(number(c, r, "st"))) continue;
+            if (r[c.col("solver")] != k || !selected(c.number(r, "st"))) continue;
             char d[96];
-            std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), number(c, r, "c0"), number(c, r, "st"));
-            record(fmt_row(dir, "very_short.csv", d), std::abs(number(c, r, "rel_err")), lim);
+            std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), c.number(r, "c0"), c.number(r, "st"));
+            record(fmt_row(dir, "very_short.csv", d), std::abs(c.number(r, "rel_err")), lim);
             ++n;
           }
         } else {
@@ -168,8 +168,8 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
               const double lim = limit(*ln, tf + ": wall_agreement." + w + "." + p + "." + q);
               char d[128];
               std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J",
-                            number(c, r, "c0"), p.c_str(), w.c_str(), q);
-              record(fmt_row(dir, "wall_agreement.csv", d), number(c, r, std::string(q) + "_rel"), lim);
+                            c.number(r, "c0"), p.c_str(), w.c_str(), q);
+              record(fmt_row(dir, "wall_agreement.csv", d), c.number(r, std::string(q) + "_rel"), lim);
             }
           }
           if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);

@@ -17,11 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double num(const Csv& c, const std::vector<std::string>& r, const std::string& col) {
-  const std::string& s = r[c.col(col)];
-  return s.empty() ? std::nan("") : std::stod(s);
-}
-
 std::string f(const char* spec, double v) {
   if (!std::isfinite(v)) return "-";
   char b[64];
@@ -65,7 +60,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   for (const auto& s : scenes)
     for (const auto& r : s.runs.rows)
       md << "| " << s.name << " | " << solver_label(r[s.runs.col("solver")]) << " | " << r[s.runs.col("settings")]
-         << " | " << f("%.1f", num(s.runs, r, "ct_s")) << " | " << r[s.runs.col("steps")] << " |\n";
+         << " | " << f("%.1f", s.runs.number(r, "ct_s")) << " | " << r[s.runs.col("steps")] << " |\n";
 
   // Very short term: Table 1 of every scene together.
   md << "\n## Very short term (ST of order h0/c0): the water-hammer peak\n\n"
@@ -81,10 +76,10 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
     double c0 = 0., pJ = 0.;
     for (const auto& r : s.vs.rows) {
       const std::string solver = r[s.vs.col("solver")];
-      const double st = num(s.vs, r, "st");
-      c0 = num(s.vs, r, "c0");
-      pJ = num(s.vs, r, "pj_pa");
-      by_st[st][solver] = {num(s.vs, r, "peak_pa"), num(s.vs, r, "rel_err"), num(s.vs, r, "ct_s")};
+      const double st = s.vs.number(r, "st");
+      c0 = s.vs.number(r, "c0");
+      pJ = s.vs.number(r, "pj_pa");
+      by_st[st][solver] = {s.vs.number(r, "peak_pa"), s.vs.number(r, "rel_err"), s.vs.number(r, "ct_s")};
       vs_all << s.name;
       for (const auto& v : r) vs_all << "," << v;
       vs_all << "\n";
@@ -153,7 +148,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
     for (const auto& r : s.wa.rows) {
       const std::string pair = r[s.wa.col("pair")];
       if (!by_pair.count(pair)) order.push_back(pair);
-      by_pair[pair][r[s.wa.col("window")]] = {num(s.wa, r, "rms_rel"), num(s.wa, r, "peak_rel")};
+      by_pair[pair][r[s.wa.col("window")]] = {s.wa.number(r, "rms_rel"), s.wa.number(r, "peak_rel")};
       wa_all << s.name;
       for (const auto& v : r) wa_all << "," << v;
       wa_all << "\n";
@@ -182,8 +177,8 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
       const std::string status = r[s.st.col("status")];
       short_run += status == "ok";
       md << "| " << s.name << " | " << solver_label(r[s.st.col("solver")]) << " | " << r[s.st.col("st")] << " | "
-         << f("%.4g", num(s.st, r, "peak_pa")) << " | " << f("%.4g", num(s.st, r, "peak_abs_pa")) << " | "
-         << f("%.3g", num(s.st, r, "y_m")) << " | " << status << " |\n";
+         << f("%.4g", s.st.number(r, "peak_pa")) << " | " << f("%.4g", s.st.number(r, "peak_abs_pa")) << " | "
+         << f("%.3g", s.st.number(r, "y_m")) << " | " << status << " |\n";
     }
   md << "\n" << (short_run ? "Rows marked ok come from this suite's runs."
                            : "No run reaches the short term yet: the rows above give the paper's values and say "
@@ -195,9 +190,9 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   for (const auto& s : scenes)
     for (const auto& r : s.lt.rows)
       md << "| " << s.name << " | " << r[s.lt.col("fr")] << " | " << r[s.lt.col("regime")] << " | "
-         << f("%.3g", num(s.lt, r, "runup_m")) << " | " << f("%.3g", num(s.lt, r, "h1_m")) << " | "
-         << f("%.3g", num(s.lt, r, "bore_speed_mps")) << " | " << f("%.4g", num(s.lt, r, "wall_force_npm")) << " | "
-         << f("%.4g", num(s.lt, r, "ref_force_npm")) << " | " << r[s.lt.col("status")] << " |\n";
+         << f("%.3g", s.lt.number(r, "runup_m")) << " | " << f("%.3g", s.lt.number(r, "h1_m")) << " | "
+         << f("%.3g", s.lt.number(r, "bore_speed_mps")) << " | " << f("%.4g", s.lt.number(r, "wall_force_npm")) << " | "
+         << f("%.4g", s.lt.number(r, "ref_force_npm")) << " | " << r[s.lt.col("status")] << " |\n";
   md << "\nThe long-term scenes (inflow, interFoam, Fr = 2.86 and 0.1 to 2 s) are not part of this "
         "suite yet; their rows stay \"not run\".\n";
 

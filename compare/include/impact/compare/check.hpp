@@ -33,6 +33,9 @@ struct Csv {
   std::vector<std::vector<std::string>> rows;
   /// Index of a column; throws ReadError naming the file when absent.
   [[nodiscard]] std::size_t col(const std::string& name) const;
+  /// The number in a row's column (NaN for an empty field); throws ReadError
+  /// naming the file for a field that is not a number.
+  [[nodiscard]] double number(const std::vector<std::string>& row, const std::string& name) const;
   std::string source;
 };
 /// Read a CSV file written by the suite (quoted fields may hold commas).
