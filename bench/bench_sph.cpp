@@ -26,7 +26,7 @@ void run(benchmark::State& st, const std::string& front) {
   const double d0 = d0s[st.range(0)];
   const int threads = static_cast<int>(st.range(1));
   const auto s = scene_at(d0, threads, front);
-  impact::sph::Solver S(impact::sph::SolverConfig::from(s), impact::sph::build_impact(s));
+  impact::sph::Solver S(s, impact::sph::build_impact(s));
   for (int k = 0; k < 3; ++k) S.step(1.);  // warm up past the first reorder
   const auto pairs0 = S.pair_count();
   const long steps0 = S.steps();

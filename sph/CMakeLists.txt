@@ -4,7 +4,11 @@ configure_file(include/impact/sph/version.hpp.in
 add_library(impact_sph
   src/particles.cpp
   src/cell_list.cpp
+  src/pair_list.cpp
   src/solver.cpp
+  src/integrator.cpp
+  src/adami_wall.cpp
+  src/observables.cpp
   src/geometry.cpp
   src/run.cpp)
 add_library(impact::sph ALIAS impact_sph)

@@ -4,18 +4,19 @@
 
 #include <cmath>
 
+#include "impact/scene/scene.hpp"
 #include "impact/sph/eos.hpp"
 #include "impact/sph/solver.hpp"
 
 using namespace impact::sph;
 
 namespace {
-/// A bare solver set-up (no optional terms) for two-particle rate checks.
-SolverConfig pair_config() {
-  SolverConfig c;
-  c.d0 = 0.01;
-  c.h = 0.013;
-  c.c0 = 100.;
+/// A bare scene (no optional terms) for two-particle rate checks.
+impact::scene::Scene pair_config() {
+  impact::scene::Scene c;
+  c.sph.d0 = 0.01;
+  c.sph.h_over_d0 = 1.3;
+  c.fluid.c0 = 100.;
   return c;
 }
 }  // namespace
@@ -26,7 +27,10 @@ TEST(Eos, RoundTrip) {
     EXPECT_NEAR(e.pressure(e.density(p)), p, 1e-7 * std::max(1., std::abs(p)));
   }
   EXPECT_DOUBLE_EQ(e.pressure(1000.), 0.);
-  EXPECT_NEAR(e.pressure_from_log(std::log(1010.)), e.pressure(1010.), 1e-6);
+  // Whole and fractional exponents alike.
+  const Tait f(1000., 1400., 7.01);
+  EXPECT_NEAR(f.pressure(1010.), f.B() * (std::pow(1.01, 7.01) - 1.), 1e-9 * f.pressure(1010.));
+  EXPECT_NEAR(e.pressure(1010.), e.B() * (std::pow(1.01, 7.) - 1.), 1e-9 * e.pressure(1010.));
   // Linearisation: dp/drho = c0^2 at rho0.
   EXPECT_NEAR((e.pressure(1000. + 1e-4) - e.pressure(1000. - 1e-4)) / 2e-4, 1400. * 1400., 1.);
 }
@@ -45,45 +49,45 @@ TEST(Eos, ElasticEnergyIsIntegralOfPOverRhoSquared) {
 
 TEST(Continuity, CompressionRaisesDensity) {
   // Two fluid particles approaching each other: d(log rho)/dt > 0 for both.
-  SolverConfig c = pair_config();
+  impact::scene::Scene c = pair_config();
   Particles P;
   P.add(Kind::fluid, 0.0, 0., +1., 0., 1000., 0.1);
   P.add(Kind::fluid, 0.01, 0., -1., 0., 1000., 0.1);
   Solver S(c, P);
-  S.compute_rates_now();
-  for (std::size_t i = 0; i < 2; ++i) EXPECT_GT(S.rate_log_rho()[i], 0.) << i;
+  const Rates& rs = S.compute_rates_now();
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_GT(rs[i].dlr, 0.) << i;
   // Separating: density falls.
   Particles Q;
   Q.add(Kind::fluid, 0.0, 0., -1., 0., 1000., 0.1);
   Q.add(Kind::fluid, 0.01, 0., +1., 0., 1000., 0.1);
   Solver T(c, Q);
-  T.compute_rates_now();
-  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(T.rate_log_rho()[i], 0.) << i;
+  const Rates& rt = T.compute_rates_now();
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(rt[i].dlr, 0.) << i;
 }
 
 TEST(Momentum, PressurePushesApartAndViscosityDissipates) {
-  SolverConfig c = pair_config();
+  impact::scene::Scene c = pair_config();
   // Compressed pair at rest: repel.
   Particles P;
   P.add(Kind::fluid, 0.0, 0., 0., 0., 1010., 0.1);
   P.add(Kind::fluid, 0.01, 0., 0., 0., 1010., 0.1);
   Solver S(c, P);
-  S.compute_rates_now();
+  const Rates& rs = S.compute_rates_now();
   // The solver may reorder particles: read positions from its own store.
   const auto& X = S.particles().x;
-  EXPECT_GT((S.rate_ax()[0] - S.rate_ax()[1]) * (X[0] - X[1]), 0.);
-  EXPECT_NEAR(S.rate_ax()[0] + S.rate_ax()[1], 0., 1e-12 * std::abs(S.rate_ax()[0]));
+  EXPECT_GT((rs[0].ax - rs[1].ax) * (X[0] - X[1]), 0.);
+  EXPECT_NEAR(rs[0].ax + rs[1].ax, 0., 1e-12 * std::abs(rs[0].ax));
   // Viscosity alone on an approaching pair at rho0 (p = 0): reduces the closing speed.
-  c.viscosity = true;
-  c.nu = 1e-3;
+  c.physics.viscosity = true;
+  c.fluid.nu = 1e-3;
   Particles Q;
   Q.add(Kind::fluid, 0.0, 0., +1., 0., 1000., 0.1);
   Q.add(Kind::fluid, 0.01, 0., -1., 0., 1000., 0.1);
   Solver T(c, Q);
-  T.compute_rates_now();
+  const Rates& rt = T.compute_rates_now();
   // The closing speed (u_i - u_j) sign(x_j - x_i) must fall.
   const auto& Y = T.particles();
   const double closing = (Y.u[0] - Y.u[1]) * (Y.x[1] - Y.x[0]);
   ASSERT_GT(closing, 0.);
-  EXPECT_LT((T.rate_ax()[0] - T.rate_ax()[1]) * (Y.x[1] - Y.x[0]), 0.);
+  EXPECT_LT((rt[0].ax - rt[1].ax) * (Y.x[1] - Y.x[0]), 0.);
 }

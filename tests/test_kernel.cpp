@@ -71,3 +71,4 @@ TEST(Kernel, GradientAntisymmetric) {
   EXPECT_EQ((xi - xj) * W.F(r), -((xj - xi) * W.F(r)));
   EXPECT_EQ(W.W(r), W.W(std::hypot(xj - xi, yj - yi)));
 }
+

@@ -19,6 +19,7 @@
 #include "impact/compare/reference.hpp"
 #include "impact/scene/scene.hpp"
 #include "impact/sph/geometry.hpp"
+#include "impact/sph/observables.hpp"
 #include "impact/sph/run.hpp"
 #include "impact/sph/solver.hpp"
 
@@ -46,32 +47,31 @@ const char* name_of(scene::Boundary b) { return scene::to_string(b); }
 // An isolated patch with random velocities and densities, every term on:
 // the symmetric pair forces conserve total momentum to round-off.
 TEST(Conservation, IsolatedPatchKeepsMomentum) {
-  SolverConfig c;
-  c.d0 = 0.01;
-  c.h = 0.013;
-  c.c0 = 50.;
-  c.density_diffusion = true;
-  c.viscosity = true;
-  c.nu = 1e-4;
-  c.front = scene::Front::riemann;
-  const Tait eos(c.rho0, c.c0, c.gamma);
+  scene::Scene c;
+  c.sph.d0 = 0.01;
+  c.fluid.c0 = 50.;
+  c.physics.density_diffusion = true;
+  c.physics.viscosity = true;
+  c.fluid.nu = 1e-4;
+  c.sph.front = scene::Front::riemann;
+  const Tait eos(c.fluid.rho0, c.fluid.c0, c.fluid.gamma);
   Particles P;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> du(-1., 1.), dx(-0.1, 0.1);
   for (int i = 0; i < 24; ++i)
     for (int j = 0; j < 24; ++j) {
       const double rho = eos.density(2e3 * du(rng));
-      P.add(Kind::fluid, (i + 0.5 + dx(rng)) * c.d0, (j + 0.5 + dx(rng)) * c.d0, du(rng), du(rng),
-            rho, rho * c.d0 * c.d0);
+      P.add(Kind::fluid, (i + 0.5 + dx(rng)) * c.sph.d0, (j + 0.5 + dx(rng)) * c.sph.d0, du(rng),
+            du(rng), rho, rho * c.sph.d0 * c.sph.d0);
     }
   Solver S(c, P);
-  const Vec2 m0 = S.momentum();
+  const Vec2 m0 = momentum(S.particles());
   double scale = 0.;
   for (std::size_t i = 0; i < S.particles().size(); ++i) {
     scale += S.particles().mass[i] * std::hypot(S.particles().u[i], S.particles().v[i]);
   }
   for (int k = 0; k < 100; ++k) S.step(1.);
-  const Vec2 m1 = S.momentum();
+  const Vec2 m1 = momentum(S.particles());
   EXPECT_GT(S.steps(), 99);
   EXPECT_LT((m1 - m0).norm() / scale, 1e-13) << "dP = " << (m1 - m0).transpose();
   // The patch did evolve (the test is not vacuous).
@@ -87,19 +87,18 @@ class HydrostaticTank : public ::testing::TestWithParam<scene::Boundary> {};
 
 TEST_P(HydrostaticTank, BedPressureAfterHalfASecond) {
   const double H = 0.4, Wd = 0.4, d0 = 0.01, g = 9.81, rho0 = 1000.;
-  SolverConfig c;
-  c.d0 = d0;
-  c.h = 1.3 * d0;
-  c.c0 = 28.;  // 14 sqrt(g H)
-  c.g = g;
-  c.gravity = true;
-  c.density_diffusion = true;
-  c.diffusion_hydrostatic = true;  // the plain Molteni-Colagrossi term drifts at rest (see README)
-  c.viscosity = true;
-  c.lennard_jones = true;
-  c.lj_D = 5. * g * H;
-  c.boundary = GetParam();
-  const Tait eos(rho0, c.c0, c.gamma);
+  scene::Scene c;
+  c.sph.d0 = d0;
+  c.fluid.c0 = 28.;  // 14 sqrt(g H)
+  c.fluid.g = g;
+  c.physics.gravity = true;
+  c.physics.density_diffusion = true;
+  c.sph.diffusion_hydrostatic = true;  // the plain Molteni-Colagrossi term drifts at rest (see README)
+  c.physics.viscosity = true;
+  c.physics.lennard_jones = true;
+  c.sph.lj_D = 5. * g * H;
+  c.sph.boundary = GetParam();
+  const Tait eos(rho0, c.fluid.c0, c.fluid.gamma);
   auto hydro = [&](double y) { return y < H ? rho0 * g * (H - y) : 0.; };
   const double t = 3 * d0;
   Particles P;
@@ -119,7 +118,7 @@ TEST_P(HydrostaticTank, BedPressureAfterHalfASecond) {
   for (int k = 0; k <= 100; ++k) {
     const double ts = 0.25 + 0.0025 * k;
     while (S.time() < ts) S.step(ts);
-    mid += S.probe(0.5 * Wd, 0.5 * H).p;
+    mid += probe(S.particles(), S.cells(), S.kernel(), 0.5 * Wd, 0.5 * H).p;
     ++nmid;
     const auto& Q = S.particles();
     for (std::size_t i = 0; i < Q.size(); ++i) {
@@ -172,19 +171,19 @@ class WaterHammer : public ::testing::TestWithParam<scene::Boundary> {};
 
 TEST_P(WaterHammer, PlateauIsJoukowsky) {
   const double Lw = 0.5, Hy = 0.1, d0 = 0.005, rho0 = 1000., c0 = 100., v0 = 0.2;
-  SolverConfig c;
-  c.d0 = d0;
-  c.h = 1.3 * d0;
-  c.c0 = c0;
-  c.density_diffusion = true;
-  c.boundary = GetParam();
-  c.periodic = {true, 0., Hy};
-  const Tait eos(rho0, c0, c.gamma);
+  scene::Scene c;
+  c.sph.d0 = d0;
+  c.fluid.c0 = c0;
+  c.physics.density_diffusion = true;
+  c.sph.boundary = GetParam();
+  SolverOptions o;
+  o.periodic = {true, 0., Hy};
+  const Tait eos(rho0, c0, c.fluid.gamma);
   auto zero = [](double) { return 0.; };
   Particles P;
   add_fluid_block(P, 0., Lw, 0., Hy, d0, v0, 0., eos, zero);
   add_boundary_block(P, Kind::wall, Lw, Lw + 3 * d0, 0., Hy, d0, rho0, -1., 0., eos, zero);
-  Solver S(c, P);
+  Solver S(c, P, o);
   const double pJ = compare::joukowsky(rho0, c0, v0);
   const double T = 2. * Lw / c0;
   double sum = 0., worst = 0.;
@@ -193,13 +192,13 @@ TEST_P(WaterHammer, PlateauIsJoukowsky) {
     const double ts = k * 0.01 * T;
     while (S.time() < ts) S.step(ts);
     if (ts < 0.1 * T || ts > 0.9 * T) continue;
-    const ProbeReading r = S.probe(Lw, 0.5 * Hy);
+    const ProbeReading r = probe(S.particles(), S.cells(), S.kernel(), Lw, 0.5 * Hy);
     sum += r.p;
     worst = std::max(worst, std::abs(r.p / pJ - 1.));
     ++n;
   }
   const double plateau = sum / n;
-  const double tait = compare::tait_stopping_shock(rho0, c0, v0, c.gamma).p;
+  const double tait = compare::tait_stopping_shock(rho0, c0, v0, c.fluid.gamma).p;
   EXPECT_NEAR(plateau / pJ, 1., 0.02) << name_of(GetParam());
   EXPECT_NEAR(plateau / tait, 1., 0.02) << name_of(GetParam());
   EXPECT_LT(worst, 0.05) << name_of(GetParam());

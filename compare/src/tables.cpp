@@ -34,10 +34,6 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-/// Hydrostatic pressure of the still layer at height y (zero without gravity).
-double hydrostatic(const scene::Scene& s, double y) {
-  return s.physics.gravity ? s.fluid.rho0 * s.fluid.g * std::max(0., s.geometry.h0 - y) : 0.;
-}
 
 /// Time integral of f - base over [0, T] by the trapezoidal rule; the stretch
 /// before the first sample is taken at the first sample's value, the last
@@ -98,7 +94,7 @@ Inputs make_inputs(scene::Scene scene, std::string scene_file, std::optional<Rec
     if (t >= tv) break;
     a.t.push_back(t);
     const auto p = acoustic_wall_pressure(a.heights, t, s.geometry.h0, s.fluid.c0, s.p_J());
-    for (std::size_t k = 0; k < p.size(); ++k) a.probe[k].push_back(p[k] + hydrostatic(s, a.heights[k]));
+    for (std::size_t k = 0; k < p.size(); ++k) a.probe[k].push_back(p[k] + s.hydrostatic(a.heights[k]));
   }
   return in;
 }
@@ -152,7 +148,7 @@ Tables make_tables(const Inputs& in) {
   for (const Record* r : in.runs()) t_imp = std::min(t_imp, end_of(*r));
   if (!in.acoustic.t.empty()) t_imp = std::min(t_imp, end_of(in.acoustic));
   for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
-    const double y = s.probes.heights[k], base = hydrostatic(s, y);
+    const double y = s.probes.heights[k], base = s.hydrostatic(y);
     ImpulseRow row{y, t_imp, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
                    impulse(in.acoustic.t, in.acoustic.probe[k], base, t_imp), std::nullopt, std::nullopt};
     if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, t_imp);

@@ -34,9 +34,9 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   c.dx = s.foam.cell;
   c.nx = whole_cells(s, "[geometry] L", g.L, c.dx);
   const int ny_water = whole_cells(s, "[geometry] h0", g.h0, c.dx);
-  const int ny_air = whole_cells(s, "[foam] air_layer", s.foam.air_layer, c.dx);
+  const int ny_air = whole_cells(s, "[geometry] height - h0", s.air_layer(), c.dx);
   c.ny = ny_water + ny_air;
-  c.y_top = g.h0 + s.foam.air_layer;
+  c.y_top = g.height;
   c.z_mid = 0.5 * c.dx;
   c.dt = opt.dt > 0. ? opt.dt : s.foam_dt();
   const double end = opt.end_time > 0. ? opt.end_time : s.run.end_time;
@@ -99,7 +99,7 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   put("gVector", vec(0., s.physics.gravity ? -f.g : 0.), "");
   o << "\n// Mesh: 0 <= x <= L, 0 <= y <= h0 + airLayer, one cell thick\n";
   put("cell", num(c.dx), "square cell size [m]");
-  put("airLayer", num(s.foam.air_layer), "air above the still-water level [m]");
+  put("airLayer", num(s.air_layer()), "air above the still-water level, [geometry] height - h0 [m]");
   put("yTop", num(c.y_top), "top of the domain [m]");
   put("zThick", num(c.dx), "slab thickness (one cell) [m]");
   put("zMid", num(c.z_mid), "mid-thickness plane [m]");

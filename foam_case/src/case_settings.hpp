@@ -27,7 +27,7 @@ inline constexpr double kPMin = 1e3;
 /// \brief Numbers derived from a scene for the case; checked on construction.
 struct CaseNumbers {
   double dx = 0.;          ///< square cell size [m]
-  int nx = 0, ny = 0;      ///< cells along x (0..L) and y (0..h0 + air_layer)
+  int nx = 0, ny = 0;      ///< cells along x (0..L) and y (0..height)
   double y_top = 0.;       ///< top of the domain [m]
   double z_mid = 0.;       ///< mid-thickness of the one-cell-thick slab [m]
   double dt = 0.;          ///< fixed time step [s]
@@ -42,7 +42,7 @@ struct CaseNumbers {
 
 /// \brief Derive and check the case numbers. Throws scene::SceneError naming
 ///        the scene key when the scene cannot be meshed as asked (L, h0 and
-///        air_layer must be whole multiples of [foam] cell).
+///        height - h0 must be whole multiples of [foam] cell).
 [[nodiscard]] CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt = {});
 
 /// \brief The text of the caseSettings dictionary for a scene.

@@ -28,6 +28,10 @@ const char* to_string(Front f) noexcept {
   return "?";
 }
 
+double Scene::hydrostatic(double y) const noexcept {
+  return physics.gravity && y < geometry.h0 ? fluid.rho0 * fluid.g * (geometry.h0 - y) : 0.;
+}
+
 double Scene::froude() const noexcept {
   return geometry.v0 / std::sqrt(fluid.g * geometry.h0);
 }
@@ -157,6 +161,7 @@ void validate(const Scene& s) {
   check_range(w("geometry", "h0"), s.geometry.h0, 0., 100.);
   check_range(w("geometry", "v0"), s.geometry.v0, 0., 1e3, false);
   check_range(w("geometry", "L"), s.geometry.L, 0., 1e4);
+  check_range(w("geometry", "height"), s.geometry.height, s.geometry.h0, 1e3);
   check_range(w("fluid", "rho0"), s.fluid.rho0, 0., 1e5);
   check_range(w("fluid", "nu"), s.fluid.nu, 0., 1., false);
   check_range(w("fluid", "g"), s.fluid.g, 0., 100., false);
@@ -190,13 +195,12 @@ void validate(const Scene& s) {
   }
   if (s.probes.heights.empty()) throw SceneError(w("probes", "heights") + ": must list at least one height");
   for (double y : s.probes.heights) {
-    check_range(w("probes", "heights"), y, 0., s.geometry.h0 + s.foam.air_layer, false);
+    check_range(w("probes", "heights"), y, 0., s.geometry.height, false);
   }
   check_range(w("probes", "interval"), s.probes.interval, 0., s.run.end_time);
   check_range(w("probes", "x_offset"), s.probes.x_offset, 0., s.geometry.L / 2., false);
   check_range(w("probes", "min_kernel_sum"), s.probes.min_kernel_sum, 0., 1.);
   check_range(w("foam", "cell"), s.foam.cell, 0., s.geometry.h0 / 2.);
-  check_range(w("foam", "air_layer"), s.foam.air_layer, 0., 100.);
   check_range(w("foam", "dt"), s.foam.dt, 0., s.run.end_time, false);
   if (s.foam.wall_ramp_cells < 0 || s.foam.wall_ramp_cells > 20) {
     throw SceneError(w("foam", "wall_ramp_cells") + " = " + std::to_string(s.foam.wall_ramp_cells) +
@@ -254,6 +258,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.require("h0", s.geometry.h0);
     r.require("v0", s.geometry.v0);
     r.require("L", s.geometry.L);
+    s.geometry.height = 2. * s.geometry.h0;  // unless set
+    r.get("height", s.geometry.height);
     r.reject_unknown();
   }
   {
@@ -322,7 +328,6 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
   {
     TableReader r(table("foam"), source, "foam");
     r.get("cell", s.foam.cell);
-    r.get("air_layer", s.foam.air_layer);
     r.get("dt", s.foam.dt);
     r.get("wall_ramp_cells", s.foam.wall_ramp_cells);
     r.get("solver", s.foam.solver);

@@ -72,11 +72,11 @@ int CellList::cell_of(Real px, Real py) const noexcept {
   int iy = static_cast<int>(std::floor((py - y0_) / sy_));
   ix = std::clamp(ix, 0, ncx_ - 1);
   iy = std::clamp(iy, 0, ncy_ - 1);
-  return iy * ncx_ + ix;
+  return index(ix, iy);
 }
 
 int CellList::stencil(int c, std::array<CellRef, 9>& out) const noexcept {
-  return stencil_ij(c % ncx_, c / ncx_, out);
+  return stencil_ij(c / ncy_, c % ncy_, out);
 }
 
 int CellList::stencil_at(Real px, Real py, std::array<CellRef, 9>& out) const noexcept {
@@ -100,9 +100,29 @@ int CellList::stencil_ij(int ix, int iy, std::array<CellRef, 9>& out) const noex
     for (int dx = -1; dx <= 1; ++dx) {
       const int jx = ix + dx;
       if (jx < 0 || jx >= ncx_) continue;
-      out[n++] = {jy * ncx_ + jx, shift};
+      out[n++] = {index(jx, jy), shift};
     }
   }
+  return n;
+}
+
+int CellList::forward_stencil(int ix, int iy, std::array<CellRef, 4>& out) const noexcept {
+  int n = 0;
+  auto add = [&](int jx, int jy) {
+    if (jx < 0 || jx >= ncx_) return;
+    Real shift = 0.;
+    if (per_.y) {
+      if (jy < 0) { jy += ncy_; shift = -per_.period(); }
+      else if (jy >= ncy_) { jy -= ncy_; shift = per_.period(); }
+    } else if (jy < 0 || jy >= ncy_) {
+      return;
+    }
+    out[n++] = {index(jx, jy), shift};
+  };
+  add(ix, iy + 1);
+  add(ix + 1, iy - 1);
+  add(ix + 1, iy);
+  add(ix + 1, iy + 1);
   return n;
 }
 

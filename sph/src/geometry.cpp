@@ -39,12 +39,11 @@ void add_boundary_block(Particles& P, Kind k, Real x0, Real x1, Real y0, Real y1
 Particles build_impact(const scene::Scene& s) {
   const Real d0 = s.sph.d0, h0 = s.geometry.h0, L = s.geometry.L;
   const Real rho0 = s.fluid.rho0;
-  const Real g = s.physics.gravity ? s.fluid.g : 0.;
   const Tait eos(rho0, s.fluid.c0, s.fluid.gamma);
   const int nl = s.boundary_layers();
   const Real t = nl * d0;  // boundary thickness
-  const Real top = h0 + s.foam.air_layer;
-  auto hydro = [&](Real y) { return y < h0 ? rho0 * g * (h0 - y) : 0.; };
+  const Real top = s.geometry.height;
+  const auto hydro = [&s](Real y) { return s.hydrostatic(y); };
 
   Particles P;
   P.reserve(static_cast<std::size_t>(s.fluid_nx()) * s.fluid_ny() +

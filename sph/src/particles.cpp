@@ -28,6 +28,26 @@ void Particles::add(Kind k, Real px, Real py, Real pu, Real pv, Real prho, Real 
   kind.push_back(k);
 }
 
+void Particles::permute(const std::vector<std::int32_t>& order, Particles& scratch) {
+  auto apply = [&](auto& a, auto& tmp) {
+    tmp.resize(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) tmp[k] = a[order[k]];
+    a.swap(tmp);
+  };
+  apply(x, scratch.x);
+  apply(y, scratch.y);
+  apply(u, scratch.u);
+  apply(v, scratch.v);
+  apply(log_rho, scratch.log_rho);
+  apply(rho, scratch.rho);
+  apply(p, scratch.p);
+  apply(mass, scratch.mass);
+  apply(nx, scratch.nx);
+  apply(ny, scratch.ny);
+  apply(kind, scratch.kind);
+  apply(id, scratch.id);
+}
+
 std::size_t Particles::count(Kind k) const noexcept {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
 }

@@ -14,6 +14,7 @@
 
 #include "impact/h5/h5.hpp"
 #include "impact/sph/geometry.hpp"
+#include "impact/sph/observables.hpp"
 #include "impact/sph/version.hpp"
 
 namespace impact::sph {
@@ -30,10 +31,10 @@ using Clock = std::chrono::steady_clock;
 double wall_force(const Solver& S, const scene::Scene& s) {
   const double dy = 0.5 * s.sph.d0;
   const double xw = s.geometry.L;
-  const double top = s.geometry.h0 + s.foam.air_layer;
+  const double top = s.geometry.height;
   double F = 0.;
   for (double y = 0.5 * dy; y < top; y += dy) {
-    const ProbeReading r = S.probe(xw, y);
+    const ProbeReading r = probe(S.particles(), S.cells(), S.kernel(), xw, y);
     if (r.kernel_sum >= s.probes.min_kernel_sum) F += r.p * dy;
   }
   return F;
@@ -91,8 +92,8 @@ class RunWriter {
   /// Append one sample of every series (ct: computing time since the start
   /// of the time loop [s]); returns the field peak it recorded.
   FieldPeak sample(const Solver& S, double ct) {
-    const FieldPeak f = S.field_peak();
-    const Energy e = S.energy();
+    const FieldPeak f = field_peak(S.particles());
+    const Energy e = energy(S.particles(), S.eos(), S.gravity());
     const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
                            wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct};
     for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
@@ -100,7 +101,7 @@ class RunWriter {
     row_p_.clear();
     row_w_.clear();
     for (double y : scene_.probes.heights) {
-      const ProbeReading r = S.probe(xp, y);
+      const ProbeReading r = probe(S.particles(), S.cells(), S.kernel(), xp, y);
       row_w_.push_back(r.kernel_sum);
       row_p_.push_back(r.kernel_sum >= scene_.probes.min_kernel_sum
                            ? r.p
@@ -221,7 +222,7 @@ std::string fmt_time(double s) {
 RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   const double t_end = opt.end_time.value_or(s.run.end_time);
   if (!(t_end > 0.)) throw RunError("end time must be positive");
-  Solver S(SolverConfig::from(s), build_impact(s));
+  Solver S(s, build_impact(s));
   RunWriter out(s, S, opt.out_dir);
 
   RunSummary sum;
@@ -265,7 +266,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
       if (k_snap < snaps.size()) target = std::min(target, snaps[k_snap]);
       S.step(target);
       const bool at_output = S.time() + tol >= target;
-      if (at_output && !S.finite()) {
+      if (at_output && !finite(S.particles())) {
         throw RunError("non-finite particle state at step " + std::to_string(S.steps()) +
                        ", ST " + std::to_string(S.time()) + " s");
       }
@@ -280,7 +281,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
                      fmt_time(eta).c_str());
       }
     }
-    if (!S.finite()) {
+    if (!finite(S.particles())) {
       throw RunError("non-finite particle state at step " + std::to_string(S.steps()));
     }
   } catch (const std::exception& e) {

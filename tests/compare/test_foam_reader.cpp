@@ -133,7 +133,7 @@ TEST(FoamReader, BedProbePlateauIsJoukowsky) {
 
 TEST(FoamReader, FieldPeakBoundsTheProbes) {
   const Record& r = run("serial");
-  const double L = scene().geometry.L, top = scene().geometry.h0 + scene().foam.air_layer;
+  const double L = scene().geometry.L, top = scene().geometry.height;
   for (std::size_t i = 0; i < r.t.size(); ++i) {
     for (const auto& p : r.probe) EXPECT_GE(r.p_max[i], p[i] - 1e-6 * pJ()) << "t = " << r.t[i];
     EXPECT_GE(r.p_max_x[i], 0.);
@@ -164,7 +164,7 @@ TEST(FoamReader, SnapshotsOfTheMidPlane) {
   const double cell = scene().foam.cell;
   const auto cells =
       static_cast<std::size_t>(std::lround(scene().geometry.L / cell) *
-                               std::lround((scene().geometry.h0 + scene().foam.air_layer) / cell));
+                               std::lround(scene().geometry.height / cell));
   for (const auto& s : r.snapshots) {
     ASSERT_EQ(s.x.size(), cells);
     for (const auto* f : {&s.y, &s.p, &s.u, &s.v, &s.alpha}) EXPECT_EQ(f->size(), cells);

@@ -85,10 +85,10 @@ TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
   expect_rel(number(e, "g"), s.fluid.g);
   expect_rel(number(e, "pJ"), s.p_J());
   expect_rel(number(e, "cell"), s.foam.cell);
-  expect_rel(number(e, "airLayer"), s.foam.air_layer);
-  expect_rel(number(e, "yTop"), s.geometry.h0 + s.foam.air_layer);
+  expect_rel(number(e, "airLayer"), s.geometry.height - s.geometry.h0);
+  expect_rel(number(e, "yTop"), s.geometry.height);
   EXPECT_EQ(number(e, "nx"), std::round(s.geometry.L / s.foam.cell));
-  EXPECT_EQ(number(e, "ny"), std::round((s.geometry.h0 + s.foam.air_layer) / s.foam.cell));
+  EXPECT_EQ(number(e, "ny"), std::round(s.geometry.height / s.foam.cell));
   expect_rel(number(e, "zThick"), s.foam.cell);
   EXPECT_EQ(number(e, "wallRamp"), s.foam.wall_ramp_cells * s.foam.cell);
   // Fixed time step and end time: whole steps, within half a step of the scene.

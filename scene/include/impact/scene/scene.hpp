@@ -37,6 +37,9 @@ struct Geometry {
   double h0 = 0.5;  ///< still-water depth [m]
   double v0 = 10.;  ///< impact velocity toward the wall [m/s]
   double L = 4.;    ///< length of the water layer; the wall face sits at x = L [m]
+  /// Height of the domain above the bed: the top of the SPH wall and of the
+  /// Eulerian domain (air above the water up to here) [m]; 2 h0 when unset.
+  double height = 1.;
 };
 
 /// [fluid]: water properties.
@@ -93,7 +96,6 @@ struct Probes {
 /// [foam]: the Eulerian case.
 struct Foam {
   double cell = 0.01;        ///< square cell size [m]
-  double air_layer = 0.5;    ///< air above the still-water level [m]
   double dt = 0.;            ///< fixed time step [s]; 0 = 0.3 cell / c0
   /// Initial water velocity ramped from 0 at the wall face to v0 over this
   /// many cells (0 = the sudden stop as posed). The scheme rings on the t = 0
@@ -124,6 +126,10 @@ struct Scene {
   [[nodiscard]] double p_J() const noexcept { return fluid.rho0 * fluid.c0 * geometry.v0; }
   /// Acoustic time h0 / c0 [s].
   [[nodiscard]] double acoustic_time() const noexcept { return geometry.h0 / fluid.c0; }
+  /// Air above the still-water level up to the domain's top [m].
+  [[nodiscard]] double air_layer() const noexcept { return geometry.height - geometry.h0; }
+  /// Hydrostatic pressure of the still layer at height y [Pa] (0 above it, and without gravity).
+  [[nodiscard]] double hydrostatic(double y) const noexcept;
   /// Froude number v0 / sqrt(g h0).
   [[nodiscard]] double froude() const noexcept;
   /// Fluid lattice columns and rows.

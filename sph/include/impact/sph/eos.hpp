@@ -13,7 +13,12 @@ namespace impact::sph {
 class Tait {
  public:
   Tait(Real rho0, Real c0, Real gamma) noexcept
-      : rho0_(rho0), c0_(c0), gamma_(gamma), B_(c0 * c0 * rho0 / gamma), log_rho0_(std::log(rho0)) {}
+      : rho0_(rho0),
+        c0_(c0),
+        gamma_(gamma),
+        B_(c0 * c0 * rho0 / gamma),
+        inv_rho0_(1. / rho0),
+        int_gamma_(gamma == std::round(gamma) && gamma >= 1. && gamma <= 16. ? static_cast<int>(gamma) : 0) {}
 
   [[nodiscard]] Real rho0() const noexcept { return rho0_; }
   [[nodiscard]] Real c0() const noexcept { return c0_; }
@@ -21,13 +26,13 @@ class Tait {
   /// B = c0^2 rho0 / gamma: the tension limit is -B.
   [[nodiscard]] Real B() const noexcept { return B_; }
 
-  /// Pressure from density, eq. (4).
+  /// Pressure from density, eq. (4); by multiplication for a whole gamma (7).
   [[nodiscard]] Real pressure(Real rho) const noexcept {
-    return B_ * (std::pow(rho / rho0_, gamma_) - 1.);
-  }
-  /// Pressure from log(rho): exp(gamma (log rho - log rho0)).
-  [[nodiscard]] Real pressure_from_log(Real log_rho) const noexcept {
-    return B_ * (std::exp(gamma_ * (log_rho - log_rho0_)) - 1.);
+    const Real x = rho * inv_rho0_;
+    if (int_gamma_ == 0) return B_ * (std::pow(x, gamma_) - 1.);
+    Real xn = x;
+    for (int k = 1; k < int_gamma_; ++k) xn *= x;
+    return B_ * (xn - 1.);
   }
   /// Density from pressure, the inverse of eq. (4); pressures at or below the
   /// tension limit -B map to a small positive density floor.
@@ -47,7 +52,8 @@ class Tait {
   }
 
  private:
-  Real rho0_, c0_, gamma_, B_, log_rho0_;
+  Real rho0_, c0_, gamma_, B_, inv_rho0_;
+  int int_gamma_;  // gamma when it is a whole number up to 16, else 0
 };
 
 }  // namespace impact::sph

@@ -22,7 +22,7 @@ void add_boundary_block(Particles& P, Kind k, Real x0, Real x1, Real y0, Real y1
 
 /// \brief The impact scene (SPEC section 1): water 0 <= x <= L, 0 <= y <= h0
 ///        moving at (+v0, 0) with hydrostatic density; a bed (face y = 0) and a
-///        wall (face x = L, height h0 + foam.air_layer) of boundary_layers()
+///        wall (face x = L, up to [geometry] height) of boundary_layers()
 ///        rows of fixed particles; the corner belongs to the wall; back end free.
 [[nodiscard]] Particles build_impact(const scene::Scene& s);
 

@@ -3,6 +3,7 @@
 ///        normalisation 10 / (7 pi h^2), as SPEC section 2 states it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -39,6 +40,16 @@ class CubicSpline {
       return -0.75 * sigma_ * inv_h_ * t * t;
     }
     return 0.;
+  }
+
+  /// F(r) with 1 / r given (the pair loop has it): no division, no branch.
+  [[nodiscard]] Real F(Real r, Real inv_r) const noexcept {
+    const Real q = r * inv_h_;
+    const Real s = sigma_ * inv_h_ * inv_h_;
+    const Real t = std::max(2. - q, 0.);
+    const Real inner = s * (-3. + 2.25 * q);
+    const Real outer = -0.75 * s * t * t * h_ * inv_r;
+    return q < 1. ? inner : outer;
   }
 
   /// F(r) = (dW/dr) / r, so that grad_i W_ij = (x_i - x_j) F(r_ij). Finite at r -> 0.

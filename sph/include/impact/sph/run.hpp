@@ -8,6 +8,7 @@
 #include <string>
 
 #include "impact/scene/scene.hpp"
+#include "impact/sph/observables.hpp"
 #include "impact/sph/solver.hpp"
 
 namespace impact::sph {

@@ -1,0 +1,44 @@
+/// \file observables.hpp
+/// \brief What is measured of the particles (SPEC section 4): probe
+///        pressure, the field peak, energy, momentum, and a finiteness check.
+#pragma once
+
+#include "impact/sph/cell_list.hpp"
+#include "impact/sph/eos.hpp"
+#include "impact/sph/kernel.hpp"
+#include "impact/sph/particles.hpp"
+#include "impact/sph/types.hpp"
+
+namespace impact::sph {
+
+/// \brief Field maximum of the fluid pressure and where it sits.
+struct FieldPeak {
+  Real p = 0., x = 0., y = 0.;
+};
+
+/// \brief Energy of the fluid per unit width [J/m].
+struct Energy {
+  Real kinetic = 0., potential = 0., elastic = 0.;
+  [[nodiscard]] Real total() const noexcept { return kinetic + potential + elastic; }
+};
+
+/// \brief Shepard-normalised kernel interpolation of fluid pressure at a point.
+struct ProbeReading {
+  Real p = 0.;           ///< sum W V p / sum W V (NaN when the kernel sum is zero)
+  Real kernel_sum = 0.;  ///< sum W V over fluid particles
+};
+
+/// \brief Pressure at (px, py) from the fluid particles only; `cells` must be
+///        built from the particles' current positions.
+[[nodiscard]] ProbeReading probe(const Particles& P, const CellList& cells, const CubicSpline& W,
+                                 Real px, Real py);
+/// \brief The largest fluid pressure and its position.
+[[nodiscard]] FieldPeak field_peak(const Particles& P);
+/// \brief Kinetic, potential (g along -y, 0 without gravity) and elastic energy of the fluid.
+[[nodiscard]] Energy energy(const Particles& P, const Tait& eos, Real g);
+/// \brief Total momentum of the fluid [kg m/s per m].
+[[nodiscard]] Vec2 momentum(const Particles& P);
+/// \brief True when every fluid particle's state is finite.
+[[nodiscard]] bool finite(const Particles& P);
+
+}  // namespace impact::sph

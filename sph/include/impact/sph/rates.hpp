@@ -1,0 +1,101 @@
+/// \file rates.hpp
+/// \brief The rates of the SPH state (d(log rho)/dt, acceleration, the
+///        time-step rate of eq. 8) as one pass over the pairs, summing the
+///        terms a scene asks for.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+#include "impact/sph/kernel.hpp"
+#include "impact/sph/terms.hpp"
+#include "impact/sph/types.hpp"
+
+namespace impact::sph {
+
+/// \brief Rates of one particle.
+struct alignas(32) Rate {
+  Real dlr = 0.;          ///< d(log rho)/dt [1/s]
+  Real ax = 0., ay = 0.;  ///< acceleration [m/s2]
+  Real zeta = 0.;         ///< max_b |v_ab . x_ab| / |x_ab|^2 [1/s] (eq. 8 without h)
+};
+
+/// \brief Rates of every particle, indexed like the particle arrays.
+using Rates = std::vector<Rate>;
+
+/// \brief The visitor of a pair loop (`CellList::for_each_pair`,
+///        `PairList::for_each_pair`) that sums the terms `Terms...` of every
+///        pair into `Rates` (zeroed beforehand).
+///
+/// Pairs of two boundary particles are skipped when boundary densities do not
+/// evolve (they would add to nothing that is used); coincident particles
+/// (r = 0) have no direction and are skipped.
+template <class... Terms>
+class RatesVisitor {
+ public:
+  RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, bool boundary_pairs,
+               Rates& out, const Terms&... terms)
+      : sides_(sides), kind_(kind), W_(W), boundary_pairs_(boundary_pairs), out_(out.data()),
+        terms_(terms...) {}
+
+  struct Acc {
+    PairSide a;
+    bool fluid;
+    Rate sum;
+  };
+
+  [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
+    return {sides_[i], kind_[i] == Kind::fluid, {}};
+  }
+
+  void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
+    const bool b_fluid = kind_[j] == Kind::fluid;
+    if ((!boundary_pairs_ && !acc.fluid && !b_fluid) || r2 == 0.) return;
+    const PairSide& b = sides_[j];
+    PairGeom g;
+    g.rx = rx;
+    g.ry = ry;
+    g.r2 = r2;
+    g.r = std::sqrt(r2);
+    g.inv_r = 1. / g.r;
+    g.F = W_.F(g.r, g.inv_r);
+    g.vdotr = (acc.a.u - b.u) * rx + (acc.a.v - b.v) * ry;
+    g.a_fluid = acc.fluid;
+    g.b_fluid = b_fluid;
+    PairSum s;
+    std::apply([&](const auto&... t) { (t(acc.a, b, g, s), ...); }, terms_);
+    const Real ca = b.mass * s.q * g.F + s.f_a;
+    const Real cb = acc.a.mass * s.q * g.F + s.f_b;
+    const Real z = time_step_rate(g);
+    acc.sum.dlr += s.dlr_a;
+    acc.sum.ax += ca * rx;
+    acc.sum.ay += ca * ry;
+    acc.sum.zeta = std::max(acc.sum.zeta, z);
+    Rate& o = out_[j];
+    o.dlr += s.dlr_b;
+    o.ax -= cb * rx;
+    o.ay -= cb * ry;
+    o.zeta = std::max(o.zeta, z);
+  }
+
+  void end(std::int32_t i, const Acc& acc) const noexcept {
+    Rate& o = out_[i];
+    o.dlr += acc.sum.dlr;
+    o.ax += acc.sum.ax;
+    o.ay += acc.sum.ay;
+    o.zeta = std::max(o.zeta, acc.sum.zeta);
+  }
+
+ private:
+  const PairSide* sides_;
+  const Kind* kind_;
+  const CubicSpline& W_;
+  bool boundary_pairs_;
+  Rate* out_;
+  std::tuple<Terms...> terms_;
+};
+
+}  // namespace impact::sph

@@ -1,0 +1,59 @@
+/// \file observables.cpp
+#include "impact/sph/observables.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace impact::sph {
+
+ProbeReading probe(const Particles& P, const CellList& cells, const CubicSpline& W, Real px,
+                   Real py) {
+  Real sw = 0., sp = 0.;
+  cells.for_each_near(px, py, W.support(), -1, P.x, P.y, [&](std::int32_t j, Real, Real, Real r2) {
+    if (P.kind[j] != Kind::fluid) return;
+    const Real w = W.W(std::sqrt(r2)) * P.mass[j] / P.rho[j];
+    sw += w;
+    sp += w * P.p[j];
+  });
+  return {sw > 0. ? sp / sw : std::numeric_limits<Real>::quiet_NaN(), sw};
+}
+
+FieldPeak field_peak(const Particles& P) {
+  FieldPeak f;
+  f.p = std::numeric_limits<Real>::lowest();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::fluid && P.p[i] > f.p) f = {P.p[i], P.x[i], P.y[i]};
+  }
+  return f;
+}
+
+Energy energy(const Particles& P, const Tait& eos, Real g) {
+  Energy e;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const Real m = P.mass[i];
+    e.kinetic += 0.5 * m * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+    e.potential += m * g * P.y[i];
+    e.elastic += m * eos.specific_energy(P.rho[i]);
+  }
+  return e;
+}
+
+Vec2 momentum(const Particles& P) {
+  Vec2 m = Vec2::Zero();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::fluid) m += P.mass[i] * Vec2(P.u[i], P.v[i]);
+  }
+  return m;
+}
+
+bool finite(const Particles& P) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    if (!std::isfinite(P.x[i] + P.y[i] + P.u[i] + P.v[i] + P.log_rho[i] + P.p[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace impact::sph
