@@ -63,12 +63,24 @@ TEST(Kernel, DerivativeMatchesFiniteDifferenceAndFIsDWOverR) {
   }
 }
 
-TEST(Kernel, GradientAntisymmetric) {
-  // grad_i W_ij = -grad_j W_ji: (x_i - x_j) F(r) flips sign exactly.
+TEST(Kernel, GradientIsTheDerivativeAlongEveryDirection) {
+  // grad_i W_ij = (x_i - x_j) F(r) is the gradient of W(|x_i - x_j|) in x_i:
+  // central differences of W in x and y, at points across both kernel pieces.
   const CubicSpline W(0.013);
-  const double xi = 0.3, yi = 0.1, xj = 0.311, yj = 0.093;
-  const double r = std::hypot(xi - xj, yi - yj);
-  EXPECT_EQ((xi - xj) * W.F(r), -((xj - xi) * W.F(r)));
-  EXPECT_EQ(W.W(r), W.W(std::hypot(xj - xi, yj - yi)));
+  const double xj = 0.3, yj = 0.1, e = 1e-8;
+  for (double a = 0.1; a < 6.3; a += 0.7) {
+    for (double r : {0.002, 0.009, 0.0131, 0.02, 0.0259}) {
+      const double xi = xj + r * std::cos(a), yi = yj + r * std::sin(a);
+      auto w = [&](double x, double y) { return W.W(std::hypot(x - xj, y - yj)); };
+      const double gx = (w(xi + e, yi) - w(xi - e, yi)) / (2 * e);
+      const double gy = (w(xi, yi + e) - w(xi, yi - e)) / (2 * e);
+      const double F = W.F(r);
+      const double scale = std::abs(W.dW(0.013));
+      EXPECT_NEAR((xi - xj) * F, gx, 1e-5 * scale) << "r " << r << " angle " << a;
+      EXPECT_NEAR((yi - yj) * F, gy, 1e-5 * scale) << "r " << r << " angle " << a;
+      // The pair loop's form, given 1 / r, is the same function.
+      EXPECT_NEAR(W.F(r, 1. / r), F, 1e-12 * std::abs(F));
+    }
+  }
+  EXPECT_EQ(W.F(0.03, 1. / 0.03), 0.);  // beyond the support
 }
-

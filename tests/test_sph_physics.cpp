@@ -237,6 +237,35 @@ TEST(PaperScene, CoarseFieldPeakNearJoukowsky) {
   std::filesystem::remove_all(dir);
 }
 
+// The configuration the paper scenes ship (Adami wall, Riemann front with
+// eta = 1000, every term on) at d0 = 0.01 m, 50 particles over the depth:
+// field peak within 8 % of p_J at 3e-4 and 5e-4 s, and the bed probe within
+// 3 % RMS of the acoustic series over the plateau 0.1-0.9 h0/c0.
+TEST(PaperScene, ShippedConfigurationHoldsJoukowskyAndTheAcousticPlateau) {
+  const auto s = paper_scene({"sph.d0=0.01", "run.end_time=5e-4", "run.snapshot_times=[]"});
+  ASSERT_EQ(s.sph.boundary, scene::Boundary::adami);
+  ASSERT_EQ(s.sph.front, scene::Front::riemann);
+  const auto dir = temp_dir("shipped");
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = false;
+  const compare::Record r = compare::read_sph(run(s, opt).file);
+  const double pJ = s.p_J(), tA = s.acoustic_time();
+  for (double ts : {3e-4, 5e-4}) {
+    const double p = compare::at(r.t, r.p_max, ts);
+    std::printf("shipped configuration, d0 = 0.01: field peak %.4f p_J at ST %.0e s\n", p / pJ, ts);
+    EXPECT_NEAR(p / pJ, 1., 0.08) << "ST " << ts;
+  }
+  auto ac = [&](double t) {
+    return compare::acoustic_wall_pressure(s.probes.heights[0], t, s.geometry.h0, s.fluid.c0, pJ);
+  };
+  const auto e = compare::window_error(r.t, r.probe[0], ac, 0.1 * tA, 0.9 * tA, pJ);
+  std::printf("shipped configuration, d0 = 0.01: bed plateau RMS %.2f %% of p_J\n", 100. * e.rms_rel);
+  EXPECT_GT(e.samples, 50);
+  EXPECT_LT(e.rms_rel, 0.03);
+  std::filesystem::remove_all(dir);
+}
+
 // Where the probes sit across the wall: on the face (the default) or 1.5 h
 // inside the water, as DualSPHysics' MeasureTool does. Over the plateau both
 // read the acoustic series; this measures the difference.
