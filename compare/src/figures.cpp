@@ -1,4 +1,5 @@
 /// \file figures.cpp
+#include "impact/compare/solvers.hpp"
 #include "impact/compare/figures.hpp"
 
 #include <algorithm>
@@ -80,9 +81,6 @@ void run_gnuplot(const fs::path& script) {
   }
 }
 
-const char* label(const std::string& solver) {
-  return solver == "sph" ? "SPH" : solver == "foam" ? "OpenFOAM" : "acoustic series";
-}
 const char* colour(const std::string& solver) {
   return solver == "sph" ? "#1f77b4" : solver == "foam" ? "#d62728" : "#333333";
 }
@@ -125,7 +123,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
       for (std::size_t j = 0; j < series.size(); ++j)
         gp << (j ? ", " : "") << "'data/wall_pressure_" << series[j]->solver << ".dat' u 1:" << k + 2
            << " w l lw " << (series[j]->solver == "acoustic" ? "1.5 dt 2" : "2") << " lc rgb '" << colour(series[j]->solver)
-           << "' t '" << label(series[j]->solver) << "'";
+           << "' t '" << short_name(series[j]->solver) << "'";
       gp << "\n";
     }
     gp << "unset multiplot\n";
@@ -158,7 +156,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
        << g(linear_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0).p / pJ)
        << " w l dt 3 lc rgb '#d62728' t 'stopping shock, linear EOS (OpenFOAM water)'";
     for (const Record* r : in.runs())
-      gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '" << label(r->solver) << "'";
+      gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '" << short_name(r->solver) << "'";
     if (any_paper)
       gp << ", 'data/field_peak_paper.dat' u 1:2 w p pt 7 ps 1.5 lc rgb '#1f77b4' t 'SPH (paper)'"
          << ", 'data/field_peak_paper.dat' u 1:3 w p pt 5 ps 1.5 lc rgb '#d62728' t 'Flow3D (paper)'";
@@ -202,7 +200,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
        << "set style fill solid noborder\n"
        << "set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb '#c8c8c8' fs solid noborder\n";
     for (const auto& p : panels) {
-      gp << "set title '" << label(p.r->solver) << ", p_p = " << g(std::round(p.pp / 1e4) / 1e2) << " MPa ("
+      gp << "set title '" << short_name(p.r->solver) << ", p_p = " << g(std::round(p.pp / 1e4) / 1e2) << " MPa ("
          << g(std::round(1e3 * p.pp / pJ) / 10.) << " % of p_J), lowest " << g(std::round(p.lo / 1e4) / 1e2 + 0.)
          << " MPa, CT " << g(std::round(p.r->ct_s)) << " s'\n"
          << "plot 'data/field_" << p.r->solver << "_" << g(st) << ".dat' u 1:2:(" << g(0.5 * p.d) << "):("

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "impact/h5/h5.hpp"
+#include "impact/h5/run_file.hpp"
+#include "impact/scene/format.hpp"
 
 namespace impact::compare {
 
@@ -14,49 +16,52 @@ Record read_sph(const std::filesystem::path& file) {
   r.solver = "sph";
   r.source = file.string();
   try {
+    namespace rf = h5::run_file;
+    namespace a = rf::attr;
+    namespace se = rf::series;
     const h5::File f = h5::File::open_read(file);
     const hid_t root = f.id();
-    if (!h5::has_attr(root, "complete") || h5::read_attr_int(root, "complete") != 1) {
-      const std::string st = h5::has_attr(root, "status") ? h5::read_attr_string(root, "status") : "?";
+    if (!h5::has_attr(root, a::complete) || h5::read_attr_int(root, a::complete) != 1) {
+      const std::string st = h5::has_attr(root, a::status) ? h5::read_attr_string(root, a::status) : "?";
       throw ReadError(file.string() + ": run is not complete (status: " + st + ")");
     }
-    r.ct_s = h5::read_attr_double(root, "ct_s");
-    r.steps = h5::read_attr_int(root, "steps");
-    char d0[32];
-    std::snprintf(d0, sizeof d0, "%g", h5::read_attr_double(root, "d0"));
-    r.settings = std::string("weakly-compressible SPH, d0 = ") + d0 + " m, boundary " +
-                 h5::read_attr_string(root, "boundary") + ", front " + h5::read_attr_string(root, "front");
-    r.heights = h5::read(root, "probes/heights");
-    r.t = h5::read(root, "series/t");
-    r.p_max = h5::read(root, "series/p_max");
-    r.p_max_x = h5::read(root, "series/p_max_x");
-    r.p_max_y = h5::read(root, "series/p_max_y");
-    r.wall_force = h5::read(root, "series/wall_force");
-    if (f.exists("series/ct")) r.ct = h5::read(root, "series/ct");
-    r.e_kinetic = h5::read(root, "series/e_kinetic");
-    r.e_potential = h5::read(root, "series/e_potential");
-    r.e_elastic = h5::read(root, "series/e_elastic");
+    r.ct_s = h5::read_attr_double(root, a::ct_s);
+    r.steps = h5::read_attr_int(root, a::steps);
+    r.settings = "weakly-compressible SPH, d0 = " + number(h5::read_attr_double(root, a::d0)) +
+                 " m, boundary " + h5::read_attr_string(root, a::boundary) + ", front " +
+                 h5::read_attr_string(root, a::front);
+    r.heights = h5::read(root, rf::in(rf::probes::group, rf::probes::heights));
+    auto series = [&](const char* name) { return h5::read(root, rf::in(se::group, name)); };
+    r.t = series(se::t);
+    r.p_max = series(se::p_max);
+    r.p_max_x = series(se::p_max_x);
+    r.p_max_y = series(se::p_max_y);
+    r.wall_force = series(se::wall_force);
+    if (f.exists(rf::in(se::group, se::ct))) r.ct = series(se::ct);
+    r.e_kinetic = series(se::e_kinetic);
+    r.e_potential = series(se::e_potential);
+    r.e_elastic = series(se::e_elastic);
     std::vector<hsize_t> dims;
-    const std::vector<double> pp = h5::read(root, "series/probe_p", &dims);
+    const std::vector<double> pp = h5::read(root, rf::in(se::group, se::probe_p), &dims);
     const std::size_t nt = r.t.size(), np = r.heights.size();
     if (pp.size() != nt * np) throw ReadError(file.string() + ": series/probe_p has the wrong shape");
     r.probe.assign(np, std::vector<double>(nt));
     for (std::size_t i = 0; i < nt; ++i)
       for (std::size_t k = 0; k < np; ++k) r.probe[k][i] = pp[i * np + k];
-    if (f.exists("snapshots")) {
-      for (int k = 0;; ++k) {
-        char g[32];
-        std::snprintf(g, sizeof g, "snapshots/%04d", k);
+    namespace sn = rf::snapshot;
+    if (f.exists(sn::group)) {
+      for (std::size_t k = 0;; ++k) {
+        const std::string g = sn::path(k);
         if (!f.exists(g)) break;
         h5::Handle grp = f.group(g);
         Snapshot s;
-        s.t = h5::read_attr_double(grp.id(), "t");
-        s.x = h5::read(grp.id(), "x");
-        s.y = h5::read(grp.id(), "y");
-        s.p = h5::read(grp.id(), "p");
-        s.u = h5::read(grp.id(), "u");
-        s.v = h5::read(grp.id(), "v");
-        const std::vector<double> ty = h5::read(grp.id(), "type");
+        s.t = h5::read_attr_double(grp.id(), sn::t);
+        s.x = h5::read(grp.id(), sn::fields[0]);
+        s.y = h5::read(grp.id(), sn::fields[1]);
+        s.u = h5::read(grp.id(), sn::fields[2]);
+        s.v = h5::read(grp.id(), sn::fields[3]);
+        s.p = h5::read(grp.id(), sn::fields[4]);
+        const std::vector<double> ty = h5::read(grp.id(), sn::type);
         s.type.assign(ty.begin(), ty.end());
         r.snapshots.push_back(std::move(s));
       }

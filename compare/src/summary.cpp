@@ -1,4 +1,5 @@
 /// \file summary.cpp
+#include "impact/compare/solvers.hpp"
 #include "impact/compare/summary.hpp"
 
 #include <algorithm>
@@ -26,14 +27,6 @@ std::string f(const char* spec, double v) {
 
 std::string rel_path(const fs::path& p, const fs::path& base) { return fs::relative(p, base).generic_string(); }
 
-const char* solver_label(const std::string& s) {
-  if (s == "sph") return "SPH";
-  if (s == "foam") return "OpenFOAM";
-  if (s == "paper-sph") return "paper SPH";
-  if (s == "paper-flow3d") return "paper Flow3D";
-  return "p_J";
-}
-
 }  // namespace
 
 void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const fs::path& targets) {
@@ -59,7 +52,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   md << "## Runs\n\n| scene | solver | settings | CT [s] | steps |\n|---|---|---|---|---|\n";
   for (const auto& s : scenes)
     for (const auto& r : s.runs.rows)
-      md << "| " << s.name << " | " << solver_label(r[s.runs.col("solver")]) << " | " << r[s.runs.col("settings")]
+      md << "| " << s.name << " | " << short_name(r[s.runs.col("solver")]) << " | " << r[s.runs.col("settings")]
          << " | " << f("%.1f", s.runs.number(r, "ct_s")) << " | " << r[s.runs.col("steps")] << " |\n";
 
   // Very short term: Table 1 of every scene together.
@@ -97,7 +90,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
         para << "At c0 = " << f("%.0f", c0) << " m/s and ST = 5e-4 s";
         for (const char* solver : {"sph", "foam", "paper-sph", "paper-flow3d"}) {
           const auto it = row.find(solver);
-          if (it != row.end()) para << ", " << solver_label(solver) << " " << f("%+.1f %%", 100. * it->second.err);
+          if (it != row.end()) para << ", " << short_name(solver) << " " << f("%+.1f %%", 100. * it->second.err);
         }
         para << " from p_J. ";
       }
@@ -176,7 +169,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
     for (const auto& r : s.st.rows) {
       const std::string status = r[s.st.col("status")];
       short_run += status == "ok";
-      md << "| " << s.name << " | " << solver_label(r[s.st.col("solver")]) << " | " << r[s.st.col("st")] << " | "
+      md << "| " << s.name << " | " << short_name(r[s.st.col("solver")]) << " | " << r[s.st.col("st")] << " | "
          << f("%.4g", s.st.number(r, "peak_pa")) << " | " << f("%.4g", s.st.number(r, "peak_abs_pa")) << " | "
          << f("%.3g", s.st.number(r, "y_m")) << " | " << status << " |\n";
     }

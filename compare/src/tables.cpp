@@ -1,4 +1,6 @@
 /// \file tables.cpp
+#include "impact/compare/solvers.hpp"
+#include "impact/scene/format.hpp"
 #include "impact/compare/tables.hpp"
 
 #include <algorithm>
@@ -20,12 +22,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kShortTerm[] = {0.009, 0.010};
 constexpr double kLongTermFroude[] = {2.86, 0.1};
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
+/// A CSV field: empty when there is no value.
+std::string num(double v) { return std::isfinite(v) ? number(v) : std::string(); }
 std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
 
 std::string fmt(const char* f, double v) {
@@ -231,15 +229,6 @@ std::string seconds(const std::optional<double>& s) {
   return s && std::isfinite(*s) ? fmt("%.3g", *s) : "-";
 }
 
-const char* solver_name(const std::string& s) {
-  if (s == "sph") return "SPH (this suite)";
-  if (s == "foam") return "OpenFOAM (this suite)";
-  if (s == "paper-sph") return "SPH (paper)";
-  if (s == "paper-flow3d") return "Flow3D (paper)";
-  if (s == "analytic") return "Joukowsky p_J";
-  if (s == "acoustic") return "acoustic series";
-  return s.c_str();
-}
 
 std::string markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
@@ -255,20 +244,20 @@ std::string markdown(const Inputs& in, const Tables& T) {
     << pct(shock.p / pJ - 1.) << ") for SPH's Tait water, " << mpa(linear.p) << " MPa (" << pct(linear.p / pJ - 1.)
     << ") for OpenFOAM's linear perfectFluid. Pressures are gauge.\n\n";
   for (const Record* r : in.runs())
-    o << "- " << solver_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
+    o << "- " << long_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
       << " s, " << r->steps << " steps; `" << r->source << "`\n";
   if (in.runs().empty()) o << "- no solver run given: references only\n";
   for (const Record* r : in.runs()) {
     if (r->e_kinetic.size() == r->t.size() && r->t.size() > 1) {
       auto E = [&](std::size_t i) { return r->e_kinetic[i] + r->e_potential[i] + r->e_elastic[i]; };
       const std::size_t n = r->t.size() - 1;
-      o << "- " << solver_name(r->solver) << " energy budget: kinetic + potential + elastic "
+      o << "- " << long_name(r->solver) << " energy budget: kinetic + potential + elastic "
         << fmt("%.6g", E(0)) << " J/m at t = 0, " << fmt("%.6g", E(n)) << " J/m at " << fmt("%.3g", r->t[n])
         << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << fmt("%.4g", r->e_elastic[n]) << " J/m)\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
       const double v0 = s.geometry.h0 * s.geometry.L;
-      o << "- " << solver_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
+      o << "- " << long_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
         << " of h0 L at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
     }
   }
@@ -277,7 +266,7 @@ std::string markdown(const Inputs& in, const Tables& T) {
   for (const auto& r : T.very_short)
     if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end()) solvers.push_back(r.solver);
   o << "| c0 [m/s] | ST [s] |";
-  for (const auto& n : solvers) o << " " << solver_name(n) << " |";
+  for (const auto& n : solvers) o << " " << long_name(n) << " |";
   o << "\n|---|---|";
   for (std::size_t i = 0; i < solvers.size(); ++i) o << "---|";
   o << "\n";
@@ -321,7 +310,7 @@ std::string markdown(const Inputs& in, const Tables& T) {
   o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
        "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | status |\n|---|---|---|---|---|---|\n";
   for (const auto& r : T.short_term)
-    o << "| " << solver_name(r.solver) << " | " << num(r.st) << " | " << (r.peak_pa ? fmt("%.4g", *r.peak_pa) : "-")
+    o << "| " << long_name(r.solver) << " | " << num(r.st) << " | " << (r.peak_pa ? fmt("%.4g", *r.peak_pa) : "-")
       << " | " << (r.peak_abs_pa ? fmt("%.4g", *r.peak_abs_pa) : "-") << " | " << (r.y_m ? num(*r.y_m) : "-")
       << " | " << r.status << " |\n";
   o << "\nAbsolute = gauge + 1e5 Pa (the OpenFOAM case's ambient).\n\n";

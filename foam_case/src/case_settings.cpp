@@ -2,6 +2,8 @@
 /// \brief Scene -> caseSettings.
 #include "case_settings.hpp"
 
+#include "impact/scene/format.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -9,12 +11,7 @@ namespace impact::foam {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return number(v, 12); }
 
 int whole_cells(const scene::Scene& s, const std::string& key, double length, double dx) {
   const double n = length / dx;

@@ -2,6 +2,8 @@
 /// \brief Scene parsing and validation (toml++).
 #include "impact/scene/scene.hpp"
 
+#include "impact/scene/format.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -55,12 +57,7 @@ double Scene::foam_dt() const noexcept {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return number(v); }
 
 /// Reads one table, remembering which keys it consumed so the rest can be
 /// reported as unknown.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "impact/h5/h5.hpp"
+#include "impact/h5/run_file.hpp"
 #include "impact/sph/geometry.hpp"
 #include "impact/sph/observables.hpp"
 #include "impact/sph/version.hpp"
@@ -51,41 +52,41 @@ class RunWriter {
     std::filesystem::remove(xdmf_);
     file_ = h5::File::create(path_);
     const hid_t root = file_.id();
-    h5::write_attr(root, "complete", std::int64_t{0});
-    h5::write_attr(root, "status", std::string("running"));
-    h5::write_attr(root, "version", std::string(kVersion));
-    h5::write_attr(root, "solver", std::string("sph"));
-    h5::write_attr(root, "scene_name", s.name);
-    h5::write_attr(root, "scene_source", s.source);
-    h5::write_attr(root, "scene_text", s.text);
-    h5::write_attr(root, "boundary", std::string(scene::to_string(s.sph.boundary)));
-    h5::write_attr(root, "front", std::string(scene::to_string(s.sph.front)));
-    h5::write_attr(root, "n_fluid", static_cast<std::int64_t>(S.particles().count_fluid()));
-    h5::write_attr(root, "n_boundary", static_cast<std::int64_t>(S.particles().count_boundary()));
-    h5::write_attr(root, "threads", static_cast<std::int64_t>(s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads()));
-    h5::write_attr(root, "d0", s.sph.d0);
-    h5::write_attr(root, "h", s.h());
-    h5::write_attr(root, "c0", s.fluid.c0);
-    h5::write_attr(root, "rho0", s.fluid.rho0);
-    h5::write_attr(root, "v0", s.geometry.v0);
-    h5::write_attr(root, "h0", s.geometry.h0);
-    h5::write_attr(root, "L", s.geometry.L);
-    h5::write_attr(root, "p_J", s.p_J());
+    namespace a = h5::run_file::attr;
+    h5::write_attr(root, a::complete, std::int64_t{0});
+    h5::write_attr(root, a::status, std::string("running"));
+    h5::write_attr(root, a::version, std::string(kVersion));
+    h5::write_attr(root, a::solver, std::string("sph"));
+    h5::write_attr(root, a::scene_name, s.name);
+    h5::write_attr(root, a::scene_source, s.source);
+    h5::write_attr(root, a::scene_text, s.text);
+    h5::write_attr(root, a::boundary, std::string(scene::to_string(s.sph.boundary)));
+    h5::write_attr(root, a::front, std::string(scene::to_string(s.sph.front)));
+    h5::write_attr(root, a::n_fluid, static_cast<std::int64_t>(S.particles().count_fluid()));
+    h5::write_attr(root, a::n_boundary, static_cast<std::int64_t>(S.particles().count_boundary()));
+    h5::write_attr(root, a::threads, static_cast<std::int64_t>(s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads()));
+    h5::write_attr(root, a::d0, s.sph.d0);
+    h5::write_attr(root, a::h, s.h());
+    h5::write_attr(root, a::c0, s.fluid.c0);
+    h5::write_attr(root, a::rho0, s.fluid.rho0);
+    h5::write_attr(root, a::v0, s.geometry.v0);
+    h5::write_attr(root, a::h0, s.geometry.h0);
+    h5::write_attr(root, a::L, s.geometry.L);
+    h5::write_attr(root, a::p_J, s.p_J());
 
-    probes_ = file_.group("probes");
-    h5::write(probes_.id(), "heights", s.probes.heights);
-    h5::write_attr(probes_.id(), "x", probe_x(s));
-    h5::write_attr(probes_.id(), "min_kernel_sum", s.probes.min_kernel_sum);
-    h5::write_attr(probes_.id(), "rule", std::string("sum W V p / sum W V over fluid particles"));
-    series_ = file_.group("series");
+    namespace pr = h5::run_file::probes;
+    probes_ = file_.group(pr::group);
+    h5::write(probes_.id(), pr::heights, s.probes.heights);
+    h5::write_attr(probes_.id(), pr::x, probe_x(s));
+    h5::write_attr(probes_.id(), pr::min_kernel_sum, s.probes.min_kernel_sum);
+    h5::write_attr(probes_.id(), pr::rule, std::string("sum W V p / sum W V over fluid particles"));
+    namespace se = h5::run_file::series;
+    series_ = file_.group(se::group);
     const std::size_t np = s.probes.heights.size();
-    for (const char* name : {"t", "step", "dt", "p_max", "p_max_x", "p_max_y", "wall_force",
-                             "e_kinetic", "e_potential", "e_elastic", "ct"}) {
-      cols_.emplace_back(series_.id(), name, 1);
-    }
-    probe_p_ = h5::Series(series_.id(), "probe_p", np);
-    probe_w_ = h5::Series(series_.id(), "probe_kernel_sum", np);
-    snaps_ = file_.group("snapshots");
+    for (const char* name : se::scalars) cols_.emplace_back(series_.id(), name, 1);
+    probe_p_ = h5::Series(series_.id(), se::probe_p, np);
+    probe_w_ = h5::Series(series_.id(), se::probe_kernel_sum, np);
+    snaps_ = file_.group(h5::run_file::snapshot::group);
     file_.flush();
   }
 
@@ -114,44 +115,42 @@ class RunWriter {
   }
 
   void snapshot(const Solver& S) {
+    namespace sn = h5::run_file::snapshot;
     const Particles& P = S.particles();
-    char name[32];
-    std::snprintf(name, sizeof name, "%04zu", times_.size());
-    h5::Handle g = file_.group("snapshots/" + std::string(name));
-    h5::write_attr(g.id(), "t", S.time());
-    h5::write_attr(g.id(), "step", static_cast<std::int64_t>(S.steps()));
-    h5::write(g.id(), "x", P.x);
-    h5::write(g.id(), "y", P.y);
-    h5::write(g.id(), "u", P.u);
-    h5::write(g.id(), "v", P.v);
-    h5::write(g.id(), "p", P.p);
-    h5::write(g.id(), "rho", P.rho);
+    h5::Handle g = file_.group(sn::path(times_.size()));
+    h5::write_attr(g.id(), sn::t, S.time());
+    h5::write_attr(g.id(), sn::step, static_cast<std::int64_t>(S.steps()));
+    const std::vector<Real>* fields[] = {&P.x, &P.y, &P.u, &P.v, &P.p, &P.rho};
+    static_assert(std::size(fields) == std::size(sn::fields));
+    for (std::size_t k = 0; k < std::size(fields); ++k) h5::write(g.id(), sn::fields[k], *fields[k]);
     std::vector<std::uint8_t> kind(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) kind[i] = static_cast<std::uint8_t>(P.kind[i]);
-    h5::write(g.id(), "type", kind);
-    h5::write(g.id(), "id", P.id);
+    h5::write(g.id(), sn::type, kind);
+    h5::write(g.id(), sn::id, P.id);
     times_.push_back(S.time());
     file_.flush();
     write_xdmf(P.size());
   }
 
   void finish(const Solver& S, double ct) {
+    namespace a = h5::run_file::attr;
     const hid_t root = file_.id();
-    h5::write_attr(root, "steps", static_cast<std::int64_t>(S.steps()));
-    h5::write_attr(root, "ct_s", ct);
-    h5::write_attr(root, "end_time", S.time());
-    h5::write_attr(root, "pairs", static_cast<std::int64_t>(S.pair_count()));
-    h5::write_attr(root, "status", std::string("complete"));
-    h5::write_attr(root, "complete", std::int64_t{1});
+    h5::write_attr(root, a::steps, static_cast<std::int64_t>(S.steps()));
+    h5::write_attr(root, a::ct_s, ct);
+    h5::write_attr(root, a::end_time, S.time());
+    h5::write_attr(root, a::pairs, static_cast<std::int64_t>(S.pair_count()));
+    h5::write_attr(root, a::status, std::string("complete"));
+    h5::write_attr(root, a::complete, std::int64_t{1});
     file_.flush();
   }
 
   void fail(const Solver& S, const std::string& why, double ct) {
+    namespace a = h5::run_file::attr;
     const hid_t root = file_.id();
-    h5::write_attr(root, "steps", static_cast<std::int64_t>(S.steps()));
-    h5::write_attr(root, "ct_s", ct);
-    h5::write_attr(root, "end_time", S.time());
-    h5::write_attr(root, "status", "failed: " + why);
+    h5::write_attr(root, a::steps, static_cast<std::int64_t>(S.steps()));
+    h5::write_attr(root, a::ct_s, ct);
+    h5::write_attr(root, a::end_time, S.time());
+    h5::write_attr(root, a::status, "failed: " + why);
     file_.flush();
   }
 
@@ -168,28 +167,30 @@ class RunWriter {
     os << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
        << "<Xdmf Version=\"2.0\">\n <Domain>\n"
        << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    namespace sn = h5::run_file::snapshot;
     for (std::size_t k = 0; k < times_.size(); ++k) {
-      char g[64];
-      std::snprintf(g, sizeof g, "/snapshots/%04zu", k);
+      std::string g = sn::path(k);
+      g.insert(g.begin(), '/');
       auto item = [&](const char* ds, const char* type, int prec) {
         std::ostringstream d;
         d << "<DataItem Dimensions=\"" << n << "\" NumberType=\"" << type << "\" Precision=\""
           << prec << "\" Format=\"HDF\">" << h5name << ":" << g << "/" << ds << "</DataItem>";
         return d.str();
       };
+      auto attribute = [&](const char* ds, const char* type, int prec) {
+        os << "    <Attribute Name=\"" << ds << "\" AttributeType=\"Scalar\" Center=\"Node\">\n     "
+           << item(ds, type, prec) << "\n    </Attribute>\n";
+      };
       os << "   <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
          << "    <Time Value=\"" << times_[k] << "\"/>\n"
          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
          << "    <Geometry GeometryType=\"XY\">\n"
          << "     <DataItem ItemType=\"Function\" Function=\"JOIN($0, $1)\" Dimensions=\"" << n
-         << " 2\">\n      " << item("x", "Float", 8) << "\n      " << item("y", "Float", 8)
+         << " 2\">\n      " << item(sn::fields[0], "Float", 8) << "\n      " << item(sn::fields[1], "Float", 8)
          << "\n     </DataItem>\n    </Geometry>\n";
-      for (const char* a : {"u", "v", "p", "rho"}) {
-        os << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">\n     "
-           << item(a, "Float", 8) << "\n    </Attribute>\n";
-      }
-      os << "    <Attribute Name=\"type\" AttributeType=\"Scalar\" Center=\"Node\">\n     "
-         << item("type", "UChar", 1) << "\n    </Attribute>\n   </Grid>\n";
+      for (std::size_t f = 2; f < std::size(sn::fields); ++f) attribute(sn::fields[f], "Float", 8);
+      attribute(sn::type, "UChar", 1);
+      os << "   </Grid>\n";
     }
     os << "  </Grid>\n </Domain>\n</Xdmf>\n";
     const auto tmp = xdmf_.string() + ".tmp";

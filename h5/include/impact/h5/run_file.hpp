@@ -1,0 +1,90 @@
+/// \file run_file.hpp
+/// \brief The SPH run file's layout: the names of its groups, datasets and
+///        attributes, for the writer (sph) and the reader (compare) alike.
+///        The dataset names are the particle store's field names, which
+///        ParaView then shows through the XDMF index.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace impact::h5::run_file {
+
+/// Root attributes.
+namespace attr {
+inline constexpr const char* complete = "complete";  ///< 1 once the run finished, else 0
+inline constexpr const char* status = "status";      ///< "running", "complete" or "failed: <why>"
+inline constexpr const char* version = "version";
+inline constexpr const char* solver = "solver";
+inline constexpr const char* scene_name = "scene_name";
+inline constexpr const char* scene_source = "scene_source";
+inline constexpr const char* scene_text = "scene_text";
+inline constexpr const char* boundary = "boundary";
+inline constexpr const char* front = "front";
+inline constexpr const char* n_fluid = "n_fluid";
+inline constexpr const char* n_boundary = "n_boundary";
+inline constexpr const char* threads = "threads";
+inline constexpr const char* d0 = "d0";
+inline constexpr const char* h = "h";
+inline constexpr const char* c0 = "c0";
+inline constexpr const char* rho0 = "rho0";
+inline constexpr const char* v0 = "v0";
+inline constexpr const char* h0 = "h0";
+inline constexpr const char* L = "L";
+inline constexpr const char* p_J = "p_J";
+inline constexpr const char* steps = "steps";
+inline constexpr const char* ct_s = "ct_s";
+inline constexpr const char* end_time = "end_time";
+inline constexpr const char* pairs = "pairs";
+}  // namespace attr
+
+/// The wall probes: `probes/heights`, with attributes x, min_kernel_sum, rule.
+namespace probes {
+inline constexpr const char* group = "probes";
+inline constexpr const char* heights = "heights";
+inline constexpr const char* x = "x";
+inline constexpr const char* min_kernel_sum = "min_kernel_sum";
+inline constexpr const char* rule = "rule";
+}  // namespace probes
+
+/// Time series, one row per sample, in `series/`.
+namespace series {
+inline constexpr const char* group = "series";
+inline constexpr const char* t = "t";
+inline constexpr const char* step = "step";
+inline constexpr const char* dt = "dt";
+inline constexpr const char* p_max = "p_max";
+inline constexpr const char* p_max_x = "p_max_x";
+inline constexpr const char* p_max_y = "p_max_y";
+inline constexpr const char* wall_force = "wall_force";
+inline constexpr const char* e_kinetic = "e_kinetic";
+inline constexpr const char* e_potential = "e_potential";
+inline constexpr const char* e_elastic = "e_elastic";
+inline constexpr const char* ct = "ct";
+inline constexpr const char* probe_p = "probe_p";                    ///< rows = samples, columns = probes
+inline constexpr const char* probe_kernel_sum = "probe_kernel_sum";  ///< the same shape
+/// The one-column series, in the order the writer appends them.
+inline constexpr const char* scalars[] = {t,          step,      dt,          p_max,      p_max_x, p_max_y,
+                                          wall_force, e_kinetic, e_potential, e_elastic, ct};
+}  // namespace series
+
+/// Particle snapshots: `snapshots/NNNN/` with attributes t and step.
+namespace snapshot {
+inline constexpr const char* group = "snapshots";
+inline constexpr const char* t = "t";
+inline constexpr const char* step = "step";
+inline constexpr const char* fields[] = {"x", "y", "u", "v", "p", "rho"};  ///< doubles
+inline constexpr const char* type = "type";                                ///< uint8 particle kind
+inline constexpr const char* id = "id";                                    ///< uint32 identity
+/// The group of snapshot k, e.g. "snapshots/0003".
+inline std::string path(std::size_t k) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%s/%04zu", group, k);
+  return b;
+}
+}  // namespace snapshot
+
+/// `group/name` of a dataset.
+inline std::string in(const char* group, const char* name) { return std::string(group) + "/" + name; }
+
+}  // namespace impact::h5::run_file

@@ -1,0 +1,19 @@
+/// \file format.hpp
+/// \brief The one way the suite writes a number into text (messages, CSV,
+///        OpenFOAM dictionaries): the shortest form with `digits` significant
+///        digits.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace impact {
+
+/// `v` with up to `digits` significant digits ("%.*g"): 0.3, 1e-05, 14000000.
+[[nodiscard]] inline std::string number(double v, int digits = 10) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+}  // namespace impact
