@@ -15,6 +15,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 # Version string recorded in every output file.
 execute_process(COMMAND git describe --always --dirty --tags

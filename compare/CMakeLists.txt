@@ -7,4 +7,4 @@ target_link_libraries(impact_compare PUBLIC impact::scene
   PRIVATE impact::h5 tomlplusplus::tomlplusplus impact::warnings)
 
 add_executable(compare app/compare_main.cpp)
-target_link_libraries(compare PRIVATE impact::compare impact::scene impact::warnings)
+target_link_libraries(compare PRIVATE impact::compare impact::scene CLI11::CLI11 impact::warnings)

@@ -7,4 +7,4 @@ target_compile_features(impact_foam_settings PUBLIC cxx_std_20)
 target_link_libraries(impact_foam_settings PUBLIC impact::scene PRIVATE impact::warnings)
 
 add_executable(foam-settings src/foam_settings_main.cpp)
-target_link_libraries(foam-settings PRIVATE impact::foam_settings impact::warnings)
+target_link_libraries(foam-settings PRIVATE impact::foam_settings CLI11::CLI11 impact::warnings)

@@ -19,4 +19,4 @@ target_link_libraries(impact_sph
   PRIVATE impact::h5 impact::warnings impact::fast)
 
 add_executable(sph app/sph_main.cpp)
-target_link_libraries(sph PRIVATE impact::sph impact::warnings)
+target_link_libraries(sph PRIVATE impact::sph CLI11::CLI11 impact::warnings)

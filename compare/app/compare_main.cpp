@@ -1,21 +1,20 @@
 /// \file compare_main.cpp
 /// \brief The `compare` command:
-///   compare [report] SCENE [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
+///   compare [report] SCENE [--set table.key=value]... [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
 ///   compare check --tolerances FILE DIR...
 ///   compare summary SCENE_DIR... --out DIR [--targets FILE.toml]
-///   compare metrics SCENE --sph RUN.h5
+///   compare metrics SCENE [--set table.key=value]... --sph RUN.h5
+/// Exit codes: impact/scene/exit_codes.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <initializer_list>
-#include <map>
 #include <optional>
-#include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "impact/compare/check.hpp"
 #include "impact/compare/figures.hpp"
@@ -24,131 +23,60 @@
 #include "impact/compare/reference.hpp"
 #include "impact/compare/summary.hpp"
 #include "impact/compare/tables.hpp"
+#include "impact/scene/exit_codes.hpp"
 #include "impact/scene/scene.hpp"
 
 namespace {
 
-void usage(std::FILE* f) {
-  std::fprintf(f,
-               "usage: compare [report] SCENE.toml [--set table.key=value]... [--sph RUN.h5] [--foam CASE_DIR] --out DIR\n"
-               "                      [--no-figures]\n"
-               "         tables (CSV, Markdown) and figures of one scene's runs beside the references\n"
-               "       compare check --tolerances FILE.toml DIR...\n"
-               "         the tables in each results DIR against the tolerances; exit 1 naming each row outside\n"
-               "       compare summary SCENE_DIR... --out DIR [--targets FILE.toml]\n"
-               "         DIR/REPORT.md and the combined tables from the scene folders report wrote\n"
-               "       compare metrics SCENE.toml [--set table.key=value]... --sph RUN.h5\n"
-               "         the very-short-term figures of one SPH run, as text\n");
-}
-
-/// A subcommand's arguments: options that take a value (repeatable), flags,
-/// and the rest in order. Unknown options and missing values are errors.
-struct Args {
-  std::map<std::string, std::vector<std::string>> values;
-  std::set<std::string> flags;
-  std::vector<std::string> positional;
-
-  [[nodiscard]] std::string value(const std::string& option) const {
-    const auto it = values.find(option);
-    return it == values.end() ? std::string() : it->second.back();
-  }
-  [[nodiscard]] std::vector<std::string> all(const std::string& option) const {
-    const auto it = values.find(option);
-    return it == values.end() ? std::vector<std::string>() : it->second;
-  }
+/// What the subcommands take from the command line.
+struct Options {
+  std::string scene, sph, foam, out, tolerances, targets;
+  std::vector<std::string> sets, dirs;
+  bool no_figures = false;
 };
 
-Args parse(const std::vector<std::string>& args, std::initializer_list<const char*> with_value,
-           std::initializer_list<const char*> flags = {}) {
-  Args r;
-  auto is = [](std::initializer_list<const char*> names, const std::string& a) {
-    for (const char* n : names)
-      if (a == n) return true;
-    return false;
-  };
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (is(with_value, a)) {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      r.values[a].push_back(args[++i]);
-    } else if (is(flags, a)) {
-      r.flags.insert(a);
-    } else if (!a.empty() && a[0] == '-') {
-      throw std::invalid_argument("unknown option " + a);
-    } else {
-      r.positional.push_back(a);
-    }
-  }
-  return r;
-}
-
-int report(const std::vector<std::string>& args) {
+int report(const Options& o) {
   using namespace impact;
-  const Args a = parse(args, {"--sph", "--foam", "--out", "--set"}, {"--no-figures"});
-  if (a.positional.size() > 1)
-    throw std::invalid_argument("one scene file only (got " + a.positional[0] + " and " + a.positional[1] + ")");
-  const std::string scene_file = a.positional.empty() ? "" : a.positional[0], out = a.value("--out");
-  if (scene_file.empty() || out.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  scene::Scene s = scene::load(scene_file, a.all("--set"));
+  scene::Scene s = scene::load(o.scene, o.sets);
   std::optional<compare::Record> rs, rf;
-  if (!a.value("--sph").empty()) rs = compare::read_sph(a.value("--sph"));
-  if (!a.value("--foam").empty()) rf = compare::read_foam(a.value("--foam"));
-  const compare::Inputs in = compare::make_inputs(std::move(s), scene_file, std::move(rs), std::move(rf));
+  if (!o.sph.empty()) rs = compare::read_sph(o.sph);
+  if (!o.foam.empty()) rf = compare::read_foam(o.foam);
+  const compare::Inputs in = compare::make_inputs(std::move(s), o.scene, std::move(rs), std::move(rf));
   const compare::Tables t = compare::make_tables(in);
-  compare::write_tables(in, t, out);
-  std::printf("compare: tables of %s written to %s\n", in.scene.name.c_str(), out.c_str());
-  if (!a.flags.count("--no-figures")) {
-    for (const auto& png : compare::write_figures(in, t, out)) std::printf("compare: figure %s\n", png.c_str());
+  compare::write_tables(in, t, o.out);
+  std::printf("compare: tables of %s written to %s\n", in.scene.name.c_str(), o.out.c_str());
+  if (!o.no_figures) {
+    for (const auto& png : compare::write_figures(in, t, o.out)) std::printf("compare: figure %s\n", png.c_str());
   }
-  return 0;
+  return impact::kExitOk;
 }
 
-int check(const std::vector<std::string>& args) {
+int check(const Options& o) {
   using namespace impact;
-  const Args a = parse(args, {"--tolerances"});
-  const std::string tol = a.value("--tolerances");
-  if (tol.empty() || a.positional.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  const auto results = compare::check(tol, {a.positional.begin(), a.positional.end()});
+  const auto results = compare::check(o.tolerances, {o.dirs.begin(), o.dirs.end()});
   int failed = 0;
   for (const auto& r : results) {
     std::printf("%s %s = %.4g (tolerance %.4g)\n", r.pass ? "ok  " : "FAIL", r.what.c_str(), r.value, r.limit);
     failed += !r.pass;
   }
-  std::printf("compare check: %zu comparisons, %d outside tolerance (%s)\n", results.size(), failed, tol.c_str());
-  return failed ? 1 : 0;
+  std::printf("compare check: %zu comparisons, %d outside tolerance (%s)\n", results.size(), failed,
+              o.tolerances.c_str());
+  return failed ? kExitFailed : kExitOk;
 }
 
-int summary(const std::vector<std::string>& args) {
-  const Args a = parse(args, {"--out", "--targets"});
-  const std::string out = a.value("--out");
-  if (out.empty() || a.positional.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  impact::compare::write_summary({a.positional.begin(), a.positional.end()}, out, a.value("--targets"));
-  std::printf("compare: %s/REPORT.md written from %zu scene(s)\n", out.c_str(), a.positional.size());
-  return 0;
+int summary(const Options& o) {
+  impact::compare::write_summary({o.dirs.begin(), o.dirs.end()}, o.out, o.targets);
+  std::printf("compare: %s/REPORT.md written from %zu scene(s)\n", o.out.c_str(), o.dirs.size());
+  return impact::kExitOk;
 }
 
 /// The SPH run's figures as text: the field peak and the bed-probe windows
 /// as the tables define them, and the sliding noise ahead of the front.
-int metrics(const std::vector<std::string>& args) {
+int metrics(const Options& o) {
   using namespace impact;
-  const Args a = parse(args, {"--sph", "--set"});
-  const std::string sph = a.value("--sph");
-  if (a.positional.empty() || sph.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  const std::string scene_file = a.positional.back();
-  const compare::Inputs in =
-      compare::make_inputs(scene::load(scene_file, a.all("--set")), scene_file, compare::read_sph(sph), std::nullopt);
+  scene::Scene sc = scene::load(o.scene, o.sets);  // the scene first, as in report
+  compare::Record rec = compare::read_sph(o.sph);
+  const compare::Inputs in = compare::make_inputs(std::move(sc), o.scene, std::move(rec), std::nullopt);
   const compare::Tables t = compare::make_tables(in);
   const scene::Scene& s = in.scene;
   const compare::Record& r = *in.sph;
@@ -185,32 +113,124 @@ int metrics(const std::vector<std::string>& args) {
     if (n) std::printf("noise      ST %.1e s, 0.5 < x < %.2f m: max %.3f %% p_J, RMS %.3f %% p_J (%d particles)\n",
                        sn.t, xf, 100. * mx / pJ, 100. * std::sqrt(s2 / n) / pJ, n);
   }
-  return 0;
+  return kExitOk;
+}
+
+/// A command-line error: the message, where to find the usage, exit 2.
+int usage_error(const CLI::App& app, const std::string& message) {
+  std::string command = app.get_name();
+  for (const CLI::App* a = &app; !a->get_subcommands().empty();) {
+    a = a->get_subcommands().front();
+    command += " " + a->get_name();
+  }
+  std::fprintf(stderr, "compare: %s\nRun '%s --help' for usage.\n", message.c_str(), command.c_str());
+  return impact::kExitUsage;
+}
+
+/// --set table.key=value, repeatable.
+void add_set(CLI::App* cmd, Options& o) {
+  cmd->add_option("--set", o.sets, "Override one scene key (value in TOML syntax), as for the runs; repeatable")
+      ->type_name("table.key=value")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
-    usage(args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
+  using namespace impact;
+  CLI::App app{"Tables, figures and checks of the water-impact runs beside the analytic references.", "compare"};
+  app.footer("compare SCENE.toml ... is short for compare report SCENE.toml ...");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last --out etc. counts
+  app.require_subcommand(1, 1);
+  Options o;
+
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "Tables (CSV, Markdown) and figures of one scene's runs beside the references");
+  report_cmd->add_option("SCENE", o.scene, "The scene file (TOML)")->required()->type_name("SCENE.toml");
+  add_set(report_cmd, o);
+  report_cmd->add_option("--sph", o.sph, "The SPH run file")->type_name("RUN.h5");
+  report_cmd->add_option("--foam", o.foam, "The OpenFOAM case folder")->type_name("CASE_DIR");
+  report_cmd->add_option("--out", o.out, "Folder of the tables and figures")->required()->type_name("DIR");
+  report_cmd->add_flag("--no-figures", o.no_figures, "Tables only");
+  report_cmd->footer("Either --sph or --foam may be left out.");
+
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "The tables in each results DIR against the tolerances; exit 1 naming each row outside");
+  check_cmd->add_option("--tolerances", o.tolerances, "The tolerance file")->required()->type_name("FILE.toml");
+  check_cmd->add_option("DIR", o.dirs, "Results folders written by report")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
+  CLI::App* summary_cmd =
+      app.add_subcommand("summary", "DIR/REPORT.md and the combined tables from the scene folders report wrote");
+  summary_cmd->add_option("SCENE_DIR", o.dirs, "Scene folders written by report")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  summary_cmd->add_option("--out", o.out, "Folder of REPORT.md and the combined tables")->required()->type_name("DIR");
+  summary_cmd->add_option("--targets", o.targets, "Target file to hold the tables to")->type_name("FILE.toml");
+
+  CLI::App* metrics_cmd = app.add_subcommand("metrics", "The very-short-term figures of one SPH run, as text");
+  metrics_cmd->add_option("SCENE", o.scene, "The scene file (TOML)")->required()->type_name("SCENE.toml");
+  add_set(metrics_cmd, o);
+  metrics_cmd->add_option("--sph", o.sph, "The SPH run file")->required()->type_name("RUN.h5");
+
+  for (CLI::App* cmd : {report_cmd, check_cmd, summary_cmd, metrics_cmd})
+    cmd->allow_extras();  // left-over arguments are reported below, by name
+
+  // Stage 1: options.
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::fputs(app.help().c_str(), stderr);
+    return kExitUsage;
   }
+  if (args[0].ends_with(".toml")) args.insert(args.begin(), "report");  // compare SCENE ... is report
+  const std::vector<CLI::App*> commands{report_cmd, check_cmd, summary_cmd, metrics_cmd};
+  if ((args[0].empty() || args[0][0] != '-') &&
+      std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->check_name(args[0]); }))
+    return usage_error(app, "unknown command '" + args[0] + "'");
   try {
-    if (args[0] == "report") return report(args);
-    if (args[0].ends_with(".toml")) {  // compare SCENE ... is report
-      std::vector<std::string> a{"report"};
-      a.insert(a.end(), args.begin(), args.end());
-      return report(a);
+    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+    app.parse(args);
+  } catch (const CLI::ArgumentMismatch& e) {  // "--out: 1 required DIR missing"
+    const std::string m = e.what();
+    return usage_error(app, m.ends_with(" missing") ? m.substr(0, m.find(':')) + " needs a value" : m);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {  // --help
+      (void)app.exit(e);
+      return kExitOk;
     }
-    if (args[0] == "check") return check(args);
-    if (args[0] == "metrics") return metrics(args);
-    if (args[0] == "summary") return summary(args);
-    std::fprintf(stderr, "compare: unknown command '%s'\n", args[0].c_str());
-    usage(stderr);
-    return 2;
+    return usage_error(app, e.what());
+  }
+  if (const auto rest = app.remaining(true); !rest.empty()) {
+    const std::string& a = rest.front();
+    if (a.size() > 1 && a[0] == '-') return usage_error(app, "unknown option " + a);
+    if (report_cmd->parsed() || metrics_cmd->parsed())
+      return usage_error(app, "one scene file only (got " + o.scene + " and " + a + ")");
+    return usage_error(app, "unexpected argument " + a);
+  }
+  for (const std::string& set : o.sets) {
+    try {
+      (void)scene::apply_overrides("", "--set", {set});  // the form and the TOML value only
+    } catch (const scene::SceneError& e) {
+      return usage_error(app, e.what());
+    }
+  }
+
+  // Stage 2: the subcommand.
+  try {
+    if (report_cmd->parsed()) return report(o);
+    if (check_cmd->parsed()) return check(o);
+    if (summary_cmd->parsed()) return summary(o);
+    return metrics(o);
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "compare: %s\n", e.what());
+    return kExitBadScene;
+  } catch (const compare::ReadError& e) {
+    std::fprintf(stderr, "compare: %s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "compare: %s\n", e.what());
-    return 1;
+    return kExitFailed;
   }
 }

@@ -1,26 +1,28 @@
 /// \file foam_settings_main.cpp
 /// \brief `foam-settings SCENE.toml [--out FILE] [--end T] [--dt DT] [--set table.key=value]...`
 ///        writes the OpenFOAM case's caseSettings dictionary from a scene.
+///        Exit codes: impact/scene/exit_codes.hpp.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "case_settings.hpp"
+#include "impact/scene/exit_codes.hpp"
 #include "impact/scene/scene.hpp"
 
 namespace {
 
-void usage(std::FILE* f) {
-  std::fprintf(f,
-               "usage: foam-settings SCENE.toml [--out FILE] [--end T] [--dt DT]\n"
-               "                     [--set table.key=value]...\n"
-               "Writes the caseSettings dictionary of the OpenFOAM impact case (to stdout\n"
-               "without --out). --end and --dt override the run length and the fixed time\n"
-               "step without changing the scene; --set overrides a scene key.\n");
+/// A command-line error: the message, where to find the usage, exit 2.
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "foam-settings: %s\nRun 'foam-settings --help' for usage.\n", message.c_str());
+  return impact::kExitUsage;
 }
 
 double positive(const std::string& opt, const std::string& v) {
@@ -43,39 +45,59 @@ std::string stem(const std::string& path) {
 
 int main(int argc, char** argv) {
   using namespace impact;
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  if (args[0] == "-h" || args[0] == "--help") {
-    usage(stdout);
-    return 0;
-  }
-  // Stage 1: options.
-  std::string scene_path, out;
-  foam::SettingsOptions opt;
+  CLI::App app{"Writes the caseSettings dictionary of the OpenFOAM impact case from a scene.", "foam-settings"};
+  app.footer(
+      "Writes the caseSettings dictionary of the OpenFOAM impact case (to stdout\n"
+      "without --out). --end and --dt override the run length and the fixed time\n"
+      "step without changing the scene; --set overrides a scene key.");
+  std::string scene_path, out, end, dt;
   std::vector<std::string> overrides;
+  app.add_option("SCENE", scene_path, "The scene file (TOML)")->required()->type_name("SCENE.toml");
+  app.add_option("--out", out, "Write the dictionary to FILE instead of stdout")
+      ->type_name("FILE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  CLI::Option* end_opt = app.add_option("--end", end, "End time [s], instead of the scene's [run] end_time")
+                             ->type_name("T")
+                             ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  CLI::Option* dt_opt = app.add_option("--dt", dt, "Fixed time step [s], instead of the scene's [foam] dt")
+                            ->type_name("DT")
+                            ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--set", overrides, "Override one scene key (value in TOML syntax); repeatable")
+      ->type_name("table.key=value")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.allow_extras();  // left-over arguments are reported below, by name
+
+  // Stage 1: options.
+  foam::SettingsOptions opt;
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + ": missing value");
-        return args[++i];
-      };
-      if (a == "--out") out = value();
-      else if (a == "--end") opt.end_time = positive(a, value());
-      else if (a == "--dt") opt.dt = positive(a, value());
-      else if (a == "--set") overrides.push_back(value());
-      else if (!a.empty() && a[0] == '-') throw std::invalid_argument(a + ": unknown option");
-      else if (scene_path.empty()) scene_path = a;
-      else throw std::invalid_argument(a + ": only one scene file");
+    app.parse(argc, argv);
+  } catch (const CLI::ArgumentMismatch& e) {  // "--out: 1 required DIR missing"
+    const std::string m = e.what();
+    return usage_error(m.ends_with(" missing") ? m.substr(0, m.find(':')) + " needs a value" : m);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {  // --help
+      (void)app.exit(e);
+      return kExitOk;
     }
-    if (scene_path.empty()) throw std::invalid_argument("no scene file given");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "foam-settings: %s\n", e.what());
-    usage(stderr);
-    return 2;
+    return usage_error(e.what());
+  }
+  if (const auto rest = app.remaining(); !rest.empty()) {
+    const std::string& a = rest.front();
+    return usage_error(a + (a.size() > 1 && a[0] == '-' ? ": unknown option" : ": only one scene file"));
+  }
+  try {
+    if (end_opt->count() > 0) opt.end_time = positive("--end", end);
+    if (dt_opt->count() > 0) opt.dt = positive("--dt", dt);
+  } catch (const std::invalid_argument& e) {
+    return usage_error(e.what());
+  }
+  for (const std::string& o : overrides) {
+    try {
+      (void)scene::apply_overrides("", "--set", {o});  // the form and the TOML value only
+    } catch (const scene::SceneError& e) {
+      return usage_error(e.what());
+    }
   }
   // Stage 2: scene, settings, output.
   try {
@@ -90,10 +112,10 @@ int main(int argc, char** argv) {
     }
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "foam-settings: %s\n", e.what());
-    return 1;
+    return kExitBadScene;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "foam-settings: %s\n", e.what());
-    return 1;
+    return kExitFailed;
   }
-  return 0;
+  return kExitOk;
 }

@@ -1,81 +1,109 @@
 /// \file sph_main.cpp
-/// \brief `sph run SCENE [--out DIR] [--end T] [--set table.key=value]...`
+/// \brief `sph run SCENE [--out DIR] [--end T] [--name NAME] [--quiet] [--set table.key=value]...`,
+///        `sph --version`. Exit codes: impact/scene/exit_codes.hpp.
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
+#include <cstdlib>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "impact/scene/exit_codes.hpp"
 #include "impact/scene/scene.hpp"
 #include "impact/sph/run.hpp"
 #include "impact/sph/version.hpp"
 
 namespace {
 
-void usage(std::FILE* f) {
-  std::fprintf(f,
-               "usage: sph run SCENE.toml [--out DIR] [--end T] [--name NAME] [--quiet]\n"
-               "                          [--set table.key=value]...\n"
-               "       sph --version\n"
-               "Runs the scene with the weakly compressible SPH solver and writes\n"
-               "DIR/NAME.h5 (NAME defaults to the scene file's stem) and DIR/NAME.xmf.\n"
-               "--set overrides one scene key, e.g. --set sph.d0=0.01 --set sph.boundary='\"paper\"'.\n");
+/// A command-line error: the message, where to find the usage, exit 2.
+int usage_error(const CLI::App& app, const std::string& message) {
+  std::string command = app.get_name();
+  for (const CLI::App* a = &app; !a->get_subcommands().empty();) {
+    a = a->get_subcommands().front();
+    command += " " + a->get_name();
+  }
+  std::fprintf(stderr, "sph: %s\nRun '%s --help' for usage.\n", message.c_str(), command.c_str());
+  return impact::kExitUsage;
+}
+
+/// The --end value as a positive time, or nothing.
+std::optional<double> positive_time(const std::string& v) {
+  char* e = nullptr;
+  const double t = std::strtod(v.c_str(), &e);
+  if (e == v.c_str() || *e || !(t > 0.)) return std::nullopt;
+  return t;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace impact;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    usage(stderr);
-    return 2;
-  }
-  if (args[0] == "--version") {
-    std::printf("sph %s\n", sph::kVersion);
-    return 0;
-  }
-  if (args[0] == "-h" || args[0] == "--help") {
-    usage(stdout);
-    return 0;
-  }
-  if (args[0] != "run" || args.size() < 2) {
-    usage(stderr);
-    return 2;
-  }
-  // Stage 1: options.
-  std::string scene_path = args[1];
-  std::string name;
-  sph::RunOptions opt;
+  CLI::App app{"The weakly compressible SPH solver of the water-impact scenes.", "sph"};
+  app.set_version_flag("--version", std::string("sph ") + sph::kVersion, "Print the version and exit");
+  app.require_subcommand(1, 1);
+
+  std::string scene_path, name, end;
   std::vector<std::string> overrides;
-  for (std::size_t k = 2; k < args.size(); ++k) {
-    auto need = [&](const char* what) -> std::string {
-      if (k + 1 >= args.size()) {
-        std::fprintf(stderr, "sph: %s needs a value\n", what);
-        std::exit(2);
-      }
-      return args[++k];
-    };
-    if (args[k] == "--out") opt.out_dir = need("--out");
-    else if (args[k] == "--end") {
-      const std::string v = need("--end");
-      char* e = nullptr;
-      const double t = std::strtod(v.c_str(), &e);
-      if (e == v.c_str() || *e || !(t > 0.)) {
-        std::fprintf(stderr, "sph: --end %s: expected a positive time in seconds\n", v.c_str());
-        return 2;
-      }
-      opt.end_time = t;
-    } else if (args[k] == "--set") overrides.push_back(need("--set"));
-    else if (args[k] == "--name") name = need("--name");
-    else if (args[k] == "--quiet") opt.progress = false;
-    else {
-      std::fprintf(stderr, "sph: unknown option '%s'\n", args[k].c_str());
-      usage(stderr);
-      return 2;
+  sph::RunOptions opt;
+  bool quiet = false;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene and write its run file");
+  run_cmd->footer(
+      "Runs the scene with the weakly compressible SPH solver and writes\n"
+      "DIR/NAME.h5 (NAME defaults to the scene file's stem) and DIR/NAME.xmf.\n"
+      "--set overrides one scene key, e.g. --set sph.d0=0.01 --set sph.boundary='\"paper\"'.");
+  run_cmd->add_option("SCENE", scene_path, "The scene file (TOML)")->required()->type_name("SCENE.toml");
+  std::string out_dir = opt.out_dir.string();
+  run_cmd->add_option("--out", out_dir, "Folder of the run file (default: the current folder)")
+      ->type_name("DIR")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  CLI::Option* end_opt = run_cmd->add_option("--end", end, "End time [s], instead of the scene's [run] end_time")
+                             ->type_name("T")
+                             ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  run_cmd->add_option("--name", name, "Name of the run and its files (default: the scene file's stem)")
+      ->type_name("NAME")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  run_cmd->add_flag("--quiet", quiet, "No progress lines on stderr");
+  run_cmd->add_option("--set", overrides, "Override one scene key (value in TOML syntax); repeatable")
+      ->type_name("table.key=value")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run_cmd->allow_extras();  // left-over arguments are reported below, by name
+
+  // Stage 1: options.
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "run")
+    return usage_error(app, std::string("unknown command '") + argv[1] + "'");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ArgumentMismatch& e) {  // "--out: 1 required DIR missing"
+    const std::string m = e.what();
+    return usage_error(app, m.ends_with(" missing") ? m.substr(0, m.find(':')) + " needs a value" : m);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {  // --help, --version
+      (void)app.exit(e);
+      return kExitOk;
+    }
+    return usage_error(app, e.what());
+  }
+  if (const auto rest = app.remaining(true); !rest.empty()) {
+    const std::string& a = rest.front();
+    return usage_error(app, (a.size() > 1 && a[0] == '-' ? "unknown option '" : "unexpected argument '") + a + "'");
+  }
+  if (end_opt->count() > 0) {
+    opt.end_time = positive_time(end);
+    if (!opt.end_time) return usage_error(app, "--end " + end + ": expected a positive time in seconds");
+  }
+  for (const std::string& o : overrides) {
+    try {
+      (void)scene::apply_overrides("", "--set", {o});  // the form and the TOML value only
+    } catch (const scene::SceneError& e) {
+      return usage_error(app, e.what());
     }
   }
+  opt.out_dir = out_dir;
+  opt.progress = !quiet;
+
   try {
     // Stage 2: scene.
     const scene::Scene s = scene::load(scene_path, overrides, name);
@@ -95,12 +123,12 @@ int main(int argc, char** argv) {
                 static_cast<double>(r.pairs) / r.ct_s);
     std::printf("field peak %.4g Pa = %.4f p_J at ST %.4g s, (x, y) = (%.4f, %.4f) m\n", r.peak.p,
                 r.peak.p / s.p_J(), r.peak_time, r.peak.x, r.peak.y);
-    return 0;
+    return kExitOk;
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "sph: scene error: %s\n", e.what());
-    return 3;
+    return kExitBadScene;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph: error: %s\n", e.what());
-    return 1;
+    return kExitFailed;
   }
 }

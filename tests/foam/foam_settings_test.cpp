@@ -1,6 +1,7 @@
 /// \file foam_settings_test.cpp
 /// \brief foam-settings writes the scene's numbers into caseSettings, and
-///        refuses a bad scene with the scene library's own message.
+///        refuses a bad scene with the scene library's own message; --help and
+///        the exit code of each kind of error (impact/scene/exit_codes.hpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "case_settings.hpp"
+#include "impact/scene/exit_codes.hpp"
 #include "impact/scene/scene.hpp"
 
 namespace {
@@ -56,10 +58,11 @@ std::vector<double> list(const std::map<std::string, std::string>& e, const std:
   return v;
 }
 
-/// Runs a command, returning its exit status and its stdout and stderr together.
-std::pair<int, std::string> run(const std::string& cmd) {
+/// Runs a command, returning its exit status and its stdout and stderr
+/// together (stdout only, stderr dropped, with `merge = false`).
+std::pair<int, std::string> run(const std::string& cmd, bool merge = true) {
   std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  FILE* p = popen((cmd + (merge ? " 2>&1" : " 2>/dev/null")).c_str(), "r");
   if (!p) return {-1, out};
   std::array<char, 4096> buf{};
   while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
@@ -138,7 +141,7 @@ TEST(FoamSettings, BadSceneIsRefusedWithTheSceneLibraryMessage) {
     want = err.what();
   }
   const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + bad);
-  EXPECT_NE(rc, 0);
+  EXPECT_EQ(rc, impact::kExitBadScene) << out;
   EXPECT_NE(out.find(want), std::string::npos) << "expected: " << want << "\ngot: " << out;
 }
 
@@ -156,8 +159,43 @@ TEST(FoamSettings, BadOverrideIsRefusedWithTheSceneLibraryMessage) {
     want = err.what();
   }
   const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + file + " --set " + overrides[0]);
-  EXPECT_NE(rc, 0);
+  EXPECT_EQ(rc, impact::kExitBadScene) << out;
   EXPECT_NE(out.find(want), std::string::npos) << "expected: " << want << "\ngot: " << out;
+}
+
+TEST(FoamSettings, HelpPrintsTheUsage) {
+  const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " --help", false);
+  EXPECT_EQ(rc, impact::kExitOk);
+  EXPECT_NE(out.find("Usage: foam-settings [OPTIONS] SCENE"), std::string::npos) << out;
+  for (const char* opt : {"--out", "--end", "--dt", "--set"}) EXPECT_NE(out.find(opt), std::string::npos) << opt;
+}
+
+TEST(FoamSettings, ExitCodeNamesTheKindOfError) {
+  const std::string bin = std::string(FOAM_SETTINGS_BIN) + " ";
+  const std::string scene_file = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
+  struct Case {
+    std::string args;
+    int code;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"", impact::kExitUsage, "SCENE is required"},
+      {scene_file + " --fast", impact::kExitUsage, "--fast: unknown option"},
+      {scene_file + " " + scene_file, impact::kExitUsage, "only one scene file"},
+      {scene_file + " --dt", impact::kExitUsage, "--dt needs a value"},
+      {scene_file + " --end -1", impact::kExitUsage, "--end -1: expected a positive number"},
+      {scene_file + " --dt 0", impact::kExitUsage, "--dt 0: expected a positive number"},
+      {scene_file + " --set foam.cell", impact::kExitUsage, "override 'foam.cell': expected table.key=value"},
+      {std::string(FOAM_TEST_DIR) + "/no-such.toml", impact::kExitBadScene, "no-such.toml: cannot open scene file"},
+      {scene_file + " --set foam.nope=1", impact::kExitBadScene, "[foam] nope: unknown key"},
+      {scene_file + " --out /dev/null/caseSettings", impact::kExitFailed, "cannot write"},
+  };
+  for (const Case& c : cases) {
+    const auto [rc, out] = run(bin + c.args);
+    EXPECT_EQ(rc, c.code) << c.args << "\n" << out;
+    EXPECT_EQ(out.rfind("foam-settings: ", 0), 0u) << c.args << "\n" << out;
+    EXPECT_NE(out.find(c.message), std::string::npos) << c.args << "\n" << out;
+  }
 }
 
 TEST(FoamSettings, MeshMustFitTheLayer) {
