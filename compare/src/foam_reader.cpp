@@ -2,6 +2,8 @@
 /// \brief read_foam: the function objects' text files of an OpenFOAM case.
 #include "impact/compare/foam_reader.hpp"
 
+#include "case_schema.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -17,6 +19,8 @@
 #include <vector>
 
 namespace impact::compare {
+
+namespace schema = foam::schema;
 namespace {
 
 namespace fs = std::filesystem;
@@ -294,15 +298,15 @@ Record read_foam(const fs::path& case_dir) {
   r.source = case_dir.string();
 
   // The run finished: COMPLETE holds "CT <s> s" and "ranks <n>".
-  const fs::path complete = case_dir / "COMPLETE";
+  const fs::path complete = case_dir / schema::complete;
   if (!fs::exists(complete))
     throw ReadError(complete.string() + ": missing, the run is not complete");
   std::optional<double> ct, ranks;
   std::ifstream in(complete);
   for (std::string s; std::getline(in, s);) {
     const auto w = words(s);
-    if (w.size() >= 2 && w[0] == "CT") ct = number(w[1]);
-    if (w.size() >= 2 && w[0] == "ranks") ranks = number(w[1]);
+    if (w.size() >= 2 && w[0] == schema::complete_ct) ct = number(w[1]);
+    if (w.size() >= 2 && w[0] == schema::complete_ranks) ranks = number(w[1]);
   }
   if (!ct) throw ReadError(complete.string() + ": no CT line");
   r.ct_s = *ct;
@@ -310,9 +314,9 @@ Record read_foam(const fs::path& case_dir) {
   // The case's numbers.
   const fs::path cs_file = case_dir / "system" / "caseSettings";
   const auto cs = entries(cs_file);
-  const double pAmb = get(cs, "pAmb", cs_file), dt = get(cs, "deltaT", cs_file);
-  const double end = get(cs, "endTime", cs_file), zThick = get(cs, "zThick", cs_file);
-  const double interval = get(cs, "probeEvery", cs_file) * dt;
+  const double pAmb = get(cs, schema::key::pAmb, cs_file), dt = get(cs, schema::key::deltaT, cs_file);
+  const double end = get(cs, schema::key::endTime, cs_file), zThick = get(cs, schema::key::zThick, cs_file);
+  const double interval = get(cs, schema::key::probeEvery, cs_file) * dt;
   const double tol = 1e-3 * dt;
   const fs::path pp = case_dir / "postProcessing";
   if (!fs::is_directory(pp)) throw ReadError(pp.string() + ": missing folder");
@@ -320,7 +324,7 @@ Record read_foam(const fs::path& case_dir) {
   // Wall probes: "# Probe k (x y z)" lines for k = 0, 1, ... (then "# Probe 0 1 ..."
   // and "# Time"), then t and one value per probe.
   const auto probes = series(
-      pp, "wallProbes", "p",
+      pp, schema::wall_probes.name, schema::wall_probes.file,
       [&](const Table& t) {
         std::vector<double> ys;
         for (const auto& c : t.comments) {
@@ -339,11 +343,11 @@ Record read_foam(const fs::path& case_dir) {
         return cols;
       },
       tol);
-  check_covers(probes, (pp / "wallProbes").string(), interval, dt, interval, end);
+  check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, interval, end);
 
   // Per-step series, by header names (a parallel fieldMinMax has processor columns).
   const auto minmax = series(
-      pp, "pressureMinMax", "fieldMinMax.dat",
+      pp, schema::pressure_min_max.name, schema::pressure_min_max.file,
       [](const Table& t) {
         const Columns c = columns(t);
         const std::size_t loc = column(t, c, "locationmax");
@@ -351,22 +355,22 @@ Record read_foam(const fs::path& case_dir) {
       },
       tol);
   const auto force = series(
-      pp, "wallForce", "force.dat",
+      pp, schema::wall_force.name, schema::wall_force.file,
       [](const Table& t) {
         const Columns c = columns(t);
         return std::vector<std::size_t>{0, column(t, c, "pressure_x")};
       },
       tol);
   const auto volume = series(
-      pp, "waterVolume", "volFieldValue.dat",
+      pp, schema::water_volume.name, schema::water_volume.file,
       [](const Table& t) {
         const Columns c = columns(t);
         return std::vector<std::size_t>{0, column(t, c, "volIntegratealpha.water")};
       },
       tol);
-  check_covers(minmax, (pp / "pressureMinMax").string(), dt, dt, interval, end);
-  check_covers(force, (pp / "wallForce").string(), dt, dt, interval, end);
-  check_covers(volume, (pp / "waterVolume").string(), dt, dt, interval, end);
+  check_covers(minmax, (pp / schema::pressure_min_max.name).string(), dt, dt, interval, end);
+  check_covers(force, (pp / schema::wall_force.name).string(), dt, dt, interval, end);
+  check_covers(volume, (pp / schema::water_volume.name).string(), dt, dt, interval, end);
   r.steps = static_cast<long>(minmax.size());
 
   r.probe.assign(r.heights.size(), {});
@@ -374,17 +378,17 @@ Record read_foam(const fs::path& case_dir) {
     const double t = row[0];
     r.t.push_back(t);
     for (std::size_t k = 0; k < r.heights.size(); ++k) r.probe[k].push_back(row[1 + k] - pAmb);
-    const auto& m = nearest(minmax, t, dt, (pp / "pressureMinMax").string());
+    const auto& m = nearest(minmax, t, dt, (pp / schema::pressure_min_max.name).string());
     r.p_max.push_back(m[1] - pAmb);
     r.p_max_x.push_back(m[2]);
     r.p_max_y.push_back(m[3]);
-    r.wall_force.push_back(nearest(force, t, dt, (pp / "wallForce").string())[1] / zThick);
-    r.water_volume.push_back(nearest(volume, t, dt, (pp / "waterVolume").string())[1] / zThick);
+    r.wall_force.push_back(nearest(force, t, dt, (pp / schema::wall_force.name).string())[1] / zThick);
+    r.water_volume.push_back(nearest(volume, t, dt, (pp / schema::water_volume.name).string())[1] / zThick);
   }
 
   // Snapshots: postProcessing/snapshot<k>/<time>/.
   for (const auto& d : fs::directory_iterator(pp)) {
-    if (!d.is_directory() || !d.path().filename().string().starts_with("snapshot")) continue;
+    if (!d.is_directory() || !d.path().filename().string().starts_with(schema::snapshot_prefix)) continue;
     for (const auto& td : fs::directory_iterator(d.path())) {
       const auto t = number(td.path().filename().string());
       if (td.is_directory() && t) r.snapshots.push_back(read_snapshot(td.path(), *t, pAmb));
@@ -406,7 +410,7 @@ Record read_foam(const fs::path& case_dir) {
   const auto app = cd.find("application");
   char b[160];
   std::snprintf(b, sizeof b, "%s, cells %g m, dt %.3g s, %d rank%s",
-                app == cd.end() ? "OpenFOAM" : app->second.c_str(), get(cs, "cell", cs_file), dt,
+                app == cd.end() ? "OpenFOAM" : app->second.c_str(), get(cs, schema::key::cell, cs_file), dt,
                 static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
   r.settings = b;
 

@@ -1,6 +1,7 @@
 /// \file case_settings.cpp
 /// \brief Scene -> caseSettings.
 #include "case_settings.hpp"
+#include "case_schema.hpp"
 
 #include "impact/scene/format.hpp"
 
@@ -83,7 +84,7 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   put("g", num(s.physics.gravity ? f.g : 0.), "gravity along -y [m/s2] (0 when [physics] gravity = false)");
   put("pJ", num(s.p_J()), "Joukowsky pressure rho0 c0 v0 [Pa]");
   o << "\n// Ambient state and derived water properties\n";
-  put("pAmb", num(kAmbient), "ambient pressure; gauge = p - pAmb [Pa]");
+  put(schema::key::pAmb, num(kAmbient), "ambient pressure; gauge = p - pAmb [Pa]");
   put("TAmb", num(kTemperature), "temperature of both phases [K]");
   put("pMin", num(kPMin), "lowest absolute pressure the solver allows [Pa]");
   put("waterR", num(c.water_R), "perfectFluid R = c0^2/TAmb, psi = 1/(R T) = 1/c0^2");
@@ -95,25 +96,25 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
       "initial velocity ramps from 0 at the wall face to v0 over this distance [m]; 0 = none");
   put("gVector", vec(0., s.physics.gravity ? -f.g : 0.), "");
   o << "\n// Mesh: 0 <= x <= L, 0 <= y <= h0 + airLayer, one cell thick\n";
-  put("cell", num(c.dx), "square cell size [m]");
+  put(schema::key::cell, num(c.dx), "square cell size [m]");
   put("airLayer", num(s.air_layer()), "air above the still-water level, [geometry] height - h0 [m]");
   put("yTop", num(c.y_top), "top of the domain [m]");
-  put("zThick", num(c.dx), "slab thickness (one cell) [m]");
+  put(schema::key::zThick, num(c.dx), "slab thickness (one cell) [m]");
   put("zMid", num(c.z_mid), "mid-thickness plane [m]");
   put("nx", std::to_string(c.nx), "");
   put("ny", std::to_string(c.ny), "");
   put("nCells", std::to_string(static_cast<long>(c.nx) * c.ny), "");
   o << "\n// Time\n";
-  put("deltaT", num(c.dt), "fixed time step [s]");
+  put(schema::key::deltaT, num(c.dt), "fixed time step [s]");
   put("nSteps", std::to_string(c.n_steps), "");
-  put("endTime", num(c.end_time), "nSteps deltaT [s]");
+  put(schema::key::endTime, num(c.end_time), "nSteps deltaT [s]");
   put("halfDeltaT", num(0.5 * c.dt), "");
-  o << "snapshotTimes       (";
+  o << schema::key::snapshotTimes << "       (";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) o << (i ? " " : "") << num(c.snapshots[i]);
   o << ");  // run.snapshot_times within the run [s]\n";
   o << "\n// Wall probes: the first is the bed probe\n";
   put("probeInterval", num(s.probes.interval), "scene's sampling interval [s]");
-  put("probeEvery", std::to_string(c.probe_every), "time steps between probe samples");
+  put(schema::key::probeEvery, std::to_string(c.probe_every), "time steps between probe samples");
   const double x_in = g.L - std::max(s.probes.x_offset, 0.5 * c.dx);
   o << "probeHeights        (";
   for (std::size_t i = 0; i < s.probes.heights.size(); ++i) o << (i ? " " : "") << num(s.probes.heights[i]);
@@ -127,10 +128,10 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   o << "\n// One surfaces function object per snapshot, active for the single step\n"
        "// nearest the snapshot time (OpenFOAM widens the window by dt/2 each side;\n"
        "// system/snapshotSurfaces is the template)\n";
-  o << "snapshotFunctions\n{\n";
+  o << schema::key::snapshotFunctions << "\n{\n";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) {
     const double tk = static_cast<double>(c.snapshot_steps[i]) * c.dt;
-    o << "    snapshot" << i << "\n    {\n"
+    o << "    " << schema::snapshot_prefix << i << "\n    {\n"
       << "        #include \"snapshotSurfaces\"\n"
       << "        timeStart       " << num(tk - 0.1 * c.dt) << ";  // ST " << num(c.snapshots[i]) << " s\n"
       << "        timeEnd         " << num(tk + 0.1 * c.dt) << ";\n"

@@ -25,3 +25,9 @@ if(IMPACT_COMPRESSIBLE_INTER_FOAM)
 else()
   message(STATUS "compressibleInterFoam not found: the OpenFOAM case tests are skipped")
 endif()
+
+# The template's literal names against the case schema.
+add_executable(case_schema_test case_schema_test.cpp)
+target_link_libraries(case_schema_test PRIVATE impact::foam_settings GTest::gtest_main impact::warnings)
+target_compile_definitions(case_schema_test PRIVATE IMPACT_SOURCE_DIR="${_impact_root}")
+gtest_discover_tests(case_schema_test PROPERTIES LABELS unit)

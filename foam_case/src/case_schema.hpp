@@ -1,0 +1,49 @@
+/// \file case_schema.hpp
+/// \brief The OpenFOAM case's contract with its readers: the caseSettings
+///        keys a reader may rely on, the function objects of
+///        system/sampling and the files they write under postProcessing/, and
+///        the COMPLETE marker. The generator (caseSettings) and the reader
+///        (compare) use these names; the template's dictionaries keep them
+///        literally and a test checks that they match.
+#pragma once
+
+namespace impact::foam::schema {
+
+/// caseSettings keys (scalars unless said).
+namespace key {
+inline constexpr const char* pAmb = "pAmb";              ///< ambient pressure; gauge = p - pAmb [Pa]
+inline constexpr const char* deltaT = "deltaT";          ///< fixed time step [s]
+inline constexpr const char* endTime = "endTime";        ///< [s]
+inline constexpr const char* zThick = "zThick";          ///< slab thickness [m]
+inline constexpr const char* probeEvery = "probeEvery";  ///< time steps between probe samples
+inline constexpr const char* cell = "cell";              ///< square cell size [m]
+inline constexpr const char* snapshotTimes = "snapshotTimes";          ///< list [s]
+inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dictionary of snapshot<k>
+}  // namespace key
+
+/// A function object of system/sampling and the file it writes in
+/// postProcessing/<name>/<start time>/.
+struct FunctionObject {
+  const char* name;
+  const char* file;
+};
+
+inline constexpr FunctionObject wall_probes{"wallProbes", "p"};  ///< patchProbes of p on the wall face
+inline constexpr FunctionObject cell_probes{"cellProbes", "p"};  ///< probes of p, alpha.water beside the wall
+inline constexpr FunctionObject pressure_min_max{"pressureMinMax", "fieldMinMax.dat"};  ///< field peak
+inline constexpr FunctionObject water_volume{"waterVolume", "volFieldValue.dat"};      ///< alpha integral
+inline constexpr FunctionObject water_mass{"waterMass", "volFieldValue.dat"};          ///< rho alpha integral
+inline constexpr FunctionObject wall_force{"wallForce", "force.dat"};                  ///< pressure force on the wall
+/// The functions of system/sampling, all of them.
+inline constexpr FunctionObject sampling[] = {wall_probes,  cell_probes, pressure_min_max,
+                                              water_volume, water_mass,  wall_force};
+
+/// Snapshot k is the surfaces function "snapshot<k>" (caseSettings snapshotFunctions).
+inline constexpr const char* snapshot_prefix = "snapshot";
+
+/// The marker Allrun writes when the case finished: lines "CT <s> s" and "ranks <n>".
+inline constexpr const char* complete = "COMPLETE";
+inline constexpr const char* complete_ct = "CT";
+inline constexpr const char* complete_ranks = "ranks";
+
+}  // namespace impact::foam::schema
