@@ -131,7 +131,8 @@ TEST(Scene, MissingFile) {
 TEST(Scene, ProbesAndTimesChecked) {
   EXPECT_NE(error_of(replace(kMinimal, "heights = [0.01, 0.25]", "heights = []")).find("[probes] heights"),
             std::string::npos);
-  EXPECT_NE(error_of(kMinimal + "[foam]\nsolver = \"simpleFoam\"\n").find("[foam] solver"),
+  // The case chooses its OpenFOAM application itself: no scene key selects it.
+  EXPECT_NE(error_of(kMinimal + "[foam]\nsolver = \"interFoam\"\n").find("[foam] solver: unknown key"),
             std::string::npos);
   EXPECT_NE(error_of(kMinimal + "[foam]\nwall_ramp_cells = -1\n").find("[foam] wall_ramp_cells = -1"),
             std::string::npos);

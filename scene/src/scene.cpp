@@ -203,10 +203,6 @@ void validate(const Scene& s) {
     throw SceneError(w("foam", "wall_ramp_cells") + " = " + std::to_string(s.foam.wall_ramp_cells) +
                      ": out of range, allowed 0 to 20 cells");
   }
-  if (s.foam.solver != "compressibleInterFoam" && s.foam.solver != "interFoam") {
-    throw SceneError(w("foam", "solver") + " = \"" + s.foam.solver +
-                     "\": allowed \"compressibleInterFoam\" or \"interFoam\"");
-  }
   if (s.physics.inflow) {
     throw SceneError(w("physics", "inflow") + " = true: not available yet (allowed: false)");
   }
@@ -327,7 +323,6 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("cell", s.foam.cell);
     r.get("dt", s.foam.dt);
     r.get("wall_ramp_cells", s.foam.wall_ramp_cells);
-    r.get("solver", s.foam.solver);
     r.reject_unknown();
   }
   validate(s);

@@ -102,7 +102,6 @@ struct Foam {
   /// velocity jump at the wall (a 1.23 p_J start-up spike at 0.01 m cells);
   /// a 3-cell ramp removes it at the cost of 1.5 cells of the layer's momentum.
   int wall_ramp_cells = 0;
-  std::string solver = "compressibleInterFoam";
 };
 
 /// \brief A validated scene. Built only through `load` or `parse`.
