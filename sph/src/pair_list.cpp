@@ -7,27 +7,39 @@ namespace impact::sph {
 
 namespace {
 
+/// The state of particle i while its pairs are listed.
+struct Cursor {
+  std::int64_t k;
+  bool keep_all;  // i is fluid (or no filter): every pair of i is kept
+};
+
 /// Counts i's entries.
 struct Counter {
   std::int64_t* count;
-  [[nodiscard]] std::int64_t begin(std::int32_t) const noexcept { return 0; }
-  void pair(std::int64_t& n, std::int32_t, Real, Real, Real) const noexcept { ++n; }
-  void end(std::int32_t i, std::int64_t n) const noexcept { count[i + 1] = n; }
+  const std::uint8_t* fluid;
+  [[nodiscard]] Cursor begin(std::int32_t i) const noexcept { return {0, !fluid || fluid[i]}; }
+  void pair(Cursor& c, std::int32_t j, Real, Real, Real) const noexcept {
+    c.k += (c.keep_all || fluid[j]) ? 1 : 0;
+  }
+  void end(std::int32_t i, const Cursor& c) const noexcept { count[i + 1] = c.k; }
 };
 
 /// Writes i's entries from first[i] on.
 struct Filler {
   const std::int64_t* first;
   std::int32_t* nbr;
-  [[nodiscard]] std::int64_t begin(std::int32_t i) const noexcept { return first[i]; }
-  void pair(std::int64_t& k, std::int32_t j, Real, Real, Real) const noexcept { nbr[k++] = j; }
-  void end(std::int32_t, std::int64_t) const noexcept {}
+  const std::uint8_t* fluid;
+  [[nodiscard]] Cursor begin(std::int32_t i) const noexcept { return {first[i], !fluid || fluid[i]}; }
+  void pair(Cursor& c, std::int32_t j, Real, Real, Real) const noexcept {
+    if (c.keep_all || fluid[j]) nbr[c.k++] = j;
+  }
+  void end(std::int32_t, const Cursor&) const noexcept {}
 };
 
 }  // namespace
 
 void PairList::build(const CellList& cells, const std::vector<Real>& x, const std::vector<Real>& y,
-                     Real radius, Real skin, int threads) {
+                     Real radius, Real skin, int threads, const std::uint8_t* fluid) {
   const std::size_t n = x.size();
   const auto& sorted = cells.sorted();
   for (std::size_t k = 0; k < n; ++k) {
@@ -42,10 +54,10 @@ void PairList::build(const CellList& cells, const std::vector<Real>& x, const st
   col_start_.resize(static_cast<std::size_t>(ncx) + 1);
   for (int ix = 0; ix <= ncx; ++ix) col_start_[ix] = cells.start(cells.index(ix, 0));
   first_.assign(n + 1, 0);
-  cells.for_each_pair(x.data(), y.data(), radius + skin, threads, Counter{first_.data()});
+  cells.for_each_pair(x.data(), y.data(), radius + skin, threads, Counter{first_.data(), fluid});
   for (std::size_t i = 0; i < n; ++i) first_[i + 1] += first_[i];
   nbr_.resize(static_cast<std::size_t>(first_[n]));
-  cells.for_each_pair(x.data(), y.data(), radius + skin, threads, Filler{first_.data(), nbr_.data()});
+  cells.for_each_pair(x.data(), y.data(), radius + skin, threads, Filler{first_.data(), nbr_.data(), fluid});
   xb_ = x;
   yb_ = y;
 }

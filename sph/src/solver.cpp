@@ -69,7 +69,12 @@ void Solver::rebuild() {
   P_.permute(cells_.sorted(), scratch_);
   // The arrays now follow the cell order: rebuild so that sorted() is the identity.
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
-  pairs_list_.build(cells_, P_.x, P_.y, W_.support(), skin, threads_);
+  // Two boundary particles give each other nothing that is used unless
+  // boundary densities evolve: such pairs stay out of the list.
+  fluid_.resize(P_.size());
+  for (std::size_t i = 0; i < P_.size(); ++i) fluid_[i] = P_.kind[i] == Kind::fluid ? 1 : 0;
+  pairs_list_.build(cells_, P_.x, P_.y, W_.support(), skin, threads_,
+                    boundary_evolves_ ? nullptr : fluid_.data());
   last_rebuild_ = steps_;
 }
 
@@ -111,7 +116,7 @@ void Solver::refresh_state() {
 /// and the terms of `Mask`.
 template <int Mask>
 std::uint64_t Solver::pair_pass() {
-  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, boundary_evolves_, rates_, Continuity{},
+  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, rates_, Continuity{},
                        PressureGradient{},
                        term_if<(Mask & kDiffusion) != 0>(diffusion_),
                        term_if<(Mask & kViscosity) != 0>(viscosity_),

@@ -23,9 +23,11 @@ namespace impact::sph {
 /// closer than the radius is missing.
 class PairList {
  public:
-  /// Build over `cells` (see the class comment) for pairs closer than radius + skin.
+  /// Build over `cells` (see the class comment) for pairs closer than
+  /// radius + skin; with `fluid` given, pairs of two non-fluid particles
+  /// (fluid[i] == 0) are left out.
   void build(const CellList& cells, const std::vector<Real>& x, const std::vector<Real>& y,
-             Real radius, Real skin, int threads);
+             Real radius, Real skin, int threads, const std::uint8_t* fluid = nullptr);
 
   /// Squared distance a particle may move from its build position before the list is stale.
   [[nodiscard]] Real max_move2() const noexcept { return 0.25 * skin_ * skin_; }

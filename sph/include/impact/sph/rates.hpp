@@ -30,16 +30,15 @@ using Rates = std::vector<Rate>;
 ///        `PairList::for_each_pair`) that sums the terms `Terms...` of every
 ///        pair into `Rates` (zeroed beforehand).
 ///
-/// Pairs of two boundary particles are skipped when boundary densities do not
-/// evolve (they would add to nothing that is used); coincident particles
-/// (r = 0) have no direction and are skipped.
+/// Pairs of two boundary particles (which the solver's pair list leaves out
+/// when boundary densities do not evolve) add to the boundary's density rate
+/// only; coincident particles (r = 0) have no direction and are skipped.
 template <class... Terms>
 class RatesVisitor {
  public:
-  RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, bool boundary_pairs,
-               Rates& out, const Terms&... terms)
-      : sides_(sides), kind_(kind), W_(W), boundary_pairs_(boundary_pairs), out_(out.data()),
-        terms_(terms...) {}
+  RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, Rates& out,
+               const Terms&... terms)
+      : sides_(sides), kind_(kind), W_(W), out_(out.data()), terms_(terms...) {}
 
   struct Acc {
     PairSide a;
@@ -52,8 +51,8 @@ class RatesVisitor {
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
+    if (r2 == 0.) return;
     const bool b_fluid = kind_[j] == Kind::fluid;
-    if ((!boundary_pairs_ && !acc.fluid && !b_fluid) || r2 == 0.) return;
     const PairSide& b = sides_[j];
     PairGeom g;
     g.rx = rx;
@@ -93,7 +92,6 @@ class RatesVisitor {
   const PairSide* sides_;
   const Kind* kind_;
   const CubicSpline& W_;
-  bool boundary_pairs_;
   Rate* out_;
   std::tuple<Terms...> terms_;
 };

@@ -107,6 +107,7 @@ class Solver {
   long last_rebuild_ = 0;
 
   std::vector<PairSide> sides_;  // what the pair terms read, per particle
+  std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
 };
 
 }  // namespace impact::sph
