@@ -4,6 +4,8 @@
 ///        visited once per pair with the cell list's column colouring.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -40,7 +42,8 @@ class PairList {
   /// \brief Visits every pair closer than the radius once, as
   ///        `CellList::for_each_pair` does (same visitor, same guarantee that
   ///        concurrent visits share no particle: particle i's list holds j of
-  ///        i's column and the next one, and columns run in two colours).
+  ///        i's column and the next one, and blocks of columns run in two
+  ///        colours).
   /// \return the number of pairs visited.
   template <class Visitor>
   std::uint64_t for_each_pair(const Real* x, const Real* y, int threads, const Visitor& v) const {
@@ -51,10 +54,18 @@ class PairList {
 #pragma omp parallel num_threads(threads) reduction(+ : pairs)
     {
       const Visitor local = v;
+      // Blocks of whole columns in two colours (even blocks, then odd): a
+      // block writes to its own columns and the first column of the next.
+      // Their number does not depend on the thread count, so neither does
+      // the order of any particle's sums.
+      const int nblocks = std::max(1, std::min(ncol / 2, kBlocks));
+      const int per_block = (ncol + nblocks - 1) / nblocks;
       for (int colour = 0; colour < 2; ++colour) {
-#pragma omp for schedule(dynamic, 2)
-        for (int ix = colour; ix < ncol; ix += 2) {
-          for (std::int32_t i = col_start_[ix]; i < col_start_[ix + 1]; ++i) {
+#pragma omp for schedule(dynamic, 1)
+        for (int b = colour; b < nblocks; b += 2) {
+          const int c0 = b * per_block, c1 = std::min(ncol, c0 + per_block);
+          if (c0 >= c1) continue;
+          for (std::int32_t i = col_start_[c0]; i < col_start_[c1]; ++i) {
             const Real xi = x[i], yi = y[i];
             auto a = local.begin(i);
             for (std::int64_t k = first_[i]; k < first_[i + 1]; ++k) {
@@ -77,6 +88,7 @@ class PairList {
   }
 
  private:
+  static constexpr int kBlocks = 64;  // column blocks per pass (32 per colour)
   Real r2max_ = 0.;
   Real skin_ = 0.;
   Periodicity per_;
