@@ -8,4 +8,4 @@ target_compile_options(impact_warnings INTERFACE
 add_library(impact_fast INTERFACE)
 add_library(impact::fast ALIAS impact_fast)
 target_compile_options(impact_fast INTERFACE
-  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<CONFIG:Release>>:-O3 -march=native -fno-math-errno>)
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<CONFIG:Release>>:-O3 -march=native -fno-math-errno -fno-trapping-math>)

@@ -3,29 +3,46 @@
 
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 
 namespace impact::sph {
 
-void adami_wall_state(Particles& P, const CellList& cells, const CubicSpline& W, const Tait& eos,
-                      Real g, int threads) {
-  const auto n = static_cast<std::ptrdiff_t>(P.size());
-  const Real radius = W.support();
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-  for (std::ptrdiff_t w = 0; w < n; ++w) {
-    if (P.kind[w] == Kind::fluid) continue;
+void AdamiWall::build(const Particles& P, const CellList& cells, Real radius) {
+  walls_.clear();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) walls_.push_back(static_cast<std::int32_t>(i));
+  }
+  first_.assign(walls_.size() + 1, 0);
+  fluid_.clear();
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const std::int32_t w = walls_[k];
+    cells.for_each_near(P.x[w], P.y[w], radius, w, P.x, P.y, [&](std::int32_t j, Real, Real, Real) {
+      if (P.kind[j] == Kind::fluid) fluid_.push_back(j);
+    });
+    first_[k + 1] = static_cast<std::int64_t>(fluid_.size());
+  }
+}
+
+void AdamiWall::update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, int threads) const {
+  const auto n = static_cast<std::ptrdiff_t>(walls_.size());
+  const Real r2max = W.support() * W.support();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::int32_t w = walls_[k];
+    const Real xw = P.x[w], yw = P.y[w];
     Real sw = 0., sp = 0., sh = 0., su = 0., sv = 0.;
-    cells.for_each_near(P.x[w], P.y[w], radius, static_cast<std::int32_t>(w), P.x, P.y,
-                        [&](std::int32_t j, Real, Real dy, Real r2) {
-                          if (P.kind[j] != Kind::fluid) return;
-                          const Real Wk = W.W(std::sqrt(r2));
-                          sw += Wk;
-                          sp += P.p[j] * Wk;
-                          // g . (x_w - x_f) with g = (0, -g): -g (y_w - y_f) = -g dy
-                          sh += P.rho[j] * (-g * dy) * Wk;
-                          su += P.u[j] * Wk;
-                          sv += P.v[j] * Wk;
-                        });
+    for (std::int64_t m = first_[k]; m < first_[k + 1]; ++m) {
+      const std::int32_t j = fluid_[m];
+      const Real dx = xw - P.x[j], dy = yw - P.y[j];
+      const Real r2 = dx * dx + dy * dy;
+      if (r2 >= r2max) continue;
+      const Real Wk = W.W(std::sqrt(r2));
+      sw += Wk;
+      sp += P.p[j] * Wk;
+      // g . (x_w - x_f) with g = (0, -g): -g (y_w - y_f) = -g dy
+      sh += P.rho[j] * (-g * dy) * Wk;
+      su += P.u[j] * Wk;
+      sv += P.v[j] * Wk;
+    }
     Real pw = 0., uw = 0., vw = 0.;
     if (sw > 0.) {
       pw = (sp + sh) / sw;

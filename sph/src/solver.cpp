@@ -13,7 +13,6 @@
 #include <type_traits>
 #include <utility>
 
-#include "impact/sph/adami_wall.hpp"
 
 namespace impact::sph {
 
@@ -75,6 +74,7 @@ void Solver::rebuild() {
   for (std::size_t i = 0; i < P_.size(); ++i) fluid_[i] = P_.kind[i] == Kind::fluid ? 1 : 0;
   pairs_list_.build(cells_, P_.x, P_.y, W_.support(), skin, threads_,
                     boundary_evolves_ ? nullptr : fluid_.data());
+  if (scene_.sph.boundary == scene::Boundary::adami) wall_.build(P_, cells_, W_.support() + skin);
   last_rebuild_ = steps_;
 }
 
@@ -98,17 +98,23 @@ bool Solver::stale_after(Real dt) const {
 
 void Solver::refresh_state() {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (!evolves(P_.kind[i])) continue;
-    P_.rho[i] = std::exp(P_.log_rho[i]);
-    P_.p[i] = eos_.pressure(P_.rho[i]);  // eq. (4)
-  }
-  if (scene_.sph.boundary == scene::Boundary::adami) adami_wall_state(P_, cells_, W_, eos_, g_, threads_);
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  const bool adami = scene_.sph.boundary == scene::Boundary::adami;
+  auto side = [this](std::ptrdiff_t i) {
     const Real r = P_.rho[i], inv = 1. / r;
     sides_[i] = {P_.u[i], P_.v[i], P_.log_rho[i], r, inv, P_.mass[i], P_.mass[i] * inv, P_.p[i] * inv * inv};
+  };
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (evolves(P_.kind[i])) {
+      P_.rho[i] = std::exp(P_.log_rho[i]);
+      P_.p[i] = eos_.pressure(P_.rho[i]);  // eq. (4)
+    }
+    if (!adami || P_.kind[i] == Kind::fluid) side(i);
+  }
+  if (adami) {
+    // The wall's state follows the fluid's just computed.
+    wall_.update(P_, W_, eos_, g_, threads_);
+    for (const std::int32_t w : wall_.walls()) side(w);
   }
 }
 

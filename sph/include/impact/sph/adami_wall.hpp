@@ -4,6 +4,9 @@
 ///        free-slip velocity.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "impact/sph/cell_list.hpp"
 #include "impact/sph/eos.hpp"
 #include "impact/sph/kernel.hpp"
@@ -11,16 +14,32 @@
 
 namespace impact::sph {
 
-/// \brief Sets the state of every boundary particle w from the fluid around it,
-///        Adami et al. eq. (27) for a wall at rest:
-///          p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
-///        rho_w from the inverse of the EOS; the velocity the wall shows in the
-///        continuity and viscous terms is the tangential part of the Shepard
-///        average of the fluid's (free slip; zero at corners, which have no
-///        normal). A boundary particle with no fluid near it reads p = 0, v = 0.
-/// `g` is the gravity magnitude along -y (0 without gravity); `cells` must be
-/// built from the particles' current positions.
-void adami_wall_state(Particles& P, const CellList& cells, const CubicSpline& W, const Tait& eos,
-                      Real g, int threads);
+/// \brief The boundary particles and the fluid particles near each of them.
+class AdamiWall {
+ public:
+  /// \brief List, for every boundary particle, the fluid particles closer
+  ///        than `radius` (the kernel support plus a skin); `cells` must be
+  ///        built from the current positions with cells at least `radius`
+  ///        wide. Valid while no fluid particle moves more than the skin.
+  void build(const Particles& P, const CellList& cells, Real radius);
+
+  /// \brief Sets the state of every boundary particle w from the listed fluid
+  ///        within the kernel's support, Adami et al. eq. (27) for a wall at rest:
+  ///          p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
+  ///        rho_w from the inverse of the EOS; the velocity the wall shows in
+  ///        the continuity and viscous terms is the tangential part of the
+  ///        Shepard average of the fluid's (free slip; zero at corners, which
+  ///        have no normal). With no fluid near it a boundary particle reads
+  ///        p = 0, v = 0. `g` is the gravity along -y (0 without gravity).
+  void update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, int threads) const;
+
+  /// Indices of the boundary particles.
+  [[nodiscard]] const std::vector<std::int32_t>& walls() const noexcept { return walls_; }
+
+ private:
+  std::vector<std::int32_t> walls_;
+  std::vector<std::int64_t> first_;  // wall k's fluid: fluid_[first_[k] .. first_[k + 1])
+  std::vector<std::int32_t> fluid_;
+};
 
 }  // namespace impact::sph

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "impact/scene/scene.hpp"
+#include "impact/sph/adami_wall.hpp"
 #include "impact/sph/cell_list.hpp"
 #include "impact/sph/eos.hpp"
 #include "impact/sph/integrator.hpp"
@@ -90,6 +91,7 @@ class Solver {
   Tait eos_;
   CellList cells_;
   PairList pairs_list_;
+  AdamiWall wall_;  // the Adami wall's particles and their fluid neighbours
   PredictorCorrector integrator_;
   Rates rates_;
   PairPass pass_ = nullptr;
