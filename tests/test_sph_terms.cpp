@@ -194,7 +194,7 @@ TEST(Integrator, ExactForConstantAcceleration) {
   const double dt = 0.1;
   for (int k = 0; k < 10; ++k) {
     pc.predict(P, r, dt);
-    pc.correct(P, r, dt);
+    pc.correct(P, r, r, dt);
     t += dt;
   }
   EXPECT_NEAR(P.x[0], t - 1.5 * t * t, 1e-12);

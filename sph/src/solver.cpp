@@ -58,6 +58,7 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   }
   sides_.resize(n);
   rates_.resize(n);
+  predicted_.resize(n);
   rebuild();
   refresh_state();
 }
@@ -121,8 +122,8 @@ void Solver::refresh_state() {
 /// One pass over the pairs with continuity (2a) and pressure (2b) always,
 /// and the terms of `Mask`.
 template <int Mask>
-std::uint64_t Solver::pair_pass() {
-  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, rates_, Continuity{},
+std::uint64_t Solver::pair_pass(Rates& out) {
+  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, Continuity{},
                        PressureGradient{},
                        term_if<(Mask & kDiffusion) != 0>(diffusion_),
                        term_if<(Mask & kViscosity) != 0>(viscosity_),
@@ -131,23 +132,23 @@ std::uint64_t Solver::pair_pass() {
   return pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
 }
 
-Real Solver::rates() {
+Real Solver::rates(Rates& out) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    rates_[i] = Rate{};
+    out[i] = Rate{};
   }
-  pairs_ += (this->*pass_)();
+  pairs_ += (this->*pass_)(out);
   const Real h = W_.h();
   const Real cdt = scene_.fluid.c0 * (1. + scene_.sph.xi / 4.);
   Real dt = std::numeric_limits<Real>::max();
 #pragma omp parallel for schedule(static) reduction(min : dt) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!evolves(P_.kind[i])) continue;
-    if (P_.kind[i] == Kind::fluid) rates_[i].ay -= g_;
+    if (P_.kind[i] == Kind::fluid) out[i].ay -= g_;
     const Real speed = std::sqrt(P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]);
     // eq. (7): dt = CFL min_i h / (c0 (1 + xi/4) + |v_i| + zeta_i), zeta_i = h max_j ... (8)
-    dt = std::min(dt, h / (cdt + speed + h * rates_[i].zeta));
+    dt = std::min(dt, h / (cdt + speed + h * out[i].zeta));
   }
   return scene_.sph.cfl * dt;
 }
@@ -155,7 +156,7 @@ Real Solver::rates() {
 const Rates& Solver::compute_rates_now() {
   rebuild();
   refresh_state();
-  rates();
+  rates(rates_);
   return rates_;
 }
 
@@ -165,7 +166,7 @@ Real Solver::step(Real t_target) {
     refresh_state();
   }
   auto plan = [&] {
-    const Real dt_cfl = rates();  // rates at n
+    const Real dt_cfl = rates(rates_);  // rates at n
     if (!(dt_cfl > 1e-9 * W_.h() / scene_.fluid.c0) || !std::isfinite(dt_cfl)) {
       throw std::runtime_error("time step collapsed to " + std::to_string(dt_cfl) + " s at step " +
                                std::to_string(steps_) + ", ST " + std::to_string(t_) + " s");
@@ -182,8 +183,8 @@ Real Solver::step(Real t_target) {
   }
   integrator_.predict(P_, rates_, l.dt);
   refresh_state();
-  rates();  // rates at the predicted state
-  integrator_.correct(P_, rates_, l.dt);
+  rates(predicted_);  // rates at the predicted state
+  integrator_.correct(P_, rates_, predicted_, l.dt);
   refresh_state();
   t_ = l.lands ? t_target : t_ + l.dt;
   dt_ = l.dt;

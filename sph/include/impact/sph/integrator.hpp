@@ -17,8 +17,8 @@ namespace impact::sph {
 ///   correct   M^{n+1} = M^n + dt (N^n + N*)/2,  v^{n+1} = v^n + dt (a^n + a*)/2,
 ///             x^{n+1} = x*.
 /// Boundary particles never move; their density is integrated only when
-/// `boundary_evolves` (the paper's boundary). Keeps the state and rates at n
-/// between the two calls.
+/// `boundary_evolves` (the paper's boundary). Keeps the state at n between
+/// the two calls; the caller keeps the rates at n.
 class PredictorCorrector {
  public:
   PredictorCorrector(bool boundary_evolves, Periodicity periodic, int threads)
@@ -27,14 +27,13 @@ class PredictorCorrector {
   /// The predicted state from the state and rates at n.
   void predict(Particles& P, const Rates& at_n, Real dt);
   /// The state at n + 1 from the saved state at n and the rates at both ends.
-  void correct(Particles& P, const Rates& at_predicted, Real dt) const;
+  void correct(Particles& P, const Rates& at_n, const Rates& at_predicted, Real dt) const;
 
  private:
   bool boundary_evolves_;
   Periodicity periodic_;
   int threads_;
   std::vector<Real> log_rho_, u_, v_;  // state at n
-  std::vector<Real> dlr_, ax_, ay_;    // rates at n
 };
 
 /// \brief The step to take toward `t_target` when the CFL step is `dt_cfl` and

@@ -66,14 +66,14 @@ class Solver {
   const Rates& compute_rates_now();
 
  private:
-  using PairPass = std::uint64_t (Solver::*)();
+  using PairPass = std::uint64_t (Solver::*)(Rates&);
 
   void refresh_state();  // rho, p (eq. 4), 1/rho, V, p/rho^2 from log rho; the wall (Adami)
   void rebuild();         // cell list, arrays in cell order, pair list
   [[nodiscard]] bool stale_after(Real dt) const;  // would the predictor take a particle past the skin?
-  Real rates();          // the rates of the current state; returns the eq. (7) step
+  Real rates(Rates& out);  // the rates of the current state; returns the eq. (7) step
   template <int Mask>
-  std::uint64_t pair_pass();
+  std::uint64_t pair_pass(Rates& out);
   template <std::size_t... I>
   static constexpr std::array<PairPass, sizeof...(I)> pass_table(std::index_sequence<I...>) {
     return {&Solver::pair_pass<static_cast<int>(I)>...};
@@ -93,7 +93,8 @@ class Solver {
   PairList pairs_list_;
   AdamiWall wall_;  // the Adami wall's particles and their fluid neighbours
   PredictorCorrector integrator_;
-  Rates rates_;
+  Rates rates_;      // at step n
+  Rates predicted_;  // at the predicted state
   PairPass pass_ = nullptr;
 
   // The terms with the scene's constants.
