@@ -17,8 +17,7 @@ class Tait {
         c0_(c0),
         gamma_(gamma),
         B_(c0 * c0 * rho0 / gamma),
-        inv_rho0_(1. / rho0),
-        int_gamma_(gamma == std::round(gamma) && gamma >= 1. && gamma <= 16. ? static_cast<int>(gamma) : 0) {}
+        inv_rho0_(1. / rho0) {}
 
   [[nodiscard]] Real rho0() const noexcept { return rho0_; }
   [[nodiscard]] Real c0() const noexcept { return c0_; }
@@ -26,14 +25,8 @@ class Tait {
   /// B = c0^2 rho0 / gamma: the tension limit is -B.
   [[nodiscard]] Real B() const noexcept { return B_; }
 
-  /// Pressure from density, eq. (4); by multiplication for a whole gamma (7).
-  [[nodiscard]] Real pressure(Real rho) const noexcept {
-    const Real x = rho * inv_rho0_;
-    if (int_gamma_ == 0) return B_ * (std::pow(x, gamma_) - 1.);
-    Real xn = x;
-    for (int k = 1; k < int_gamma_; ++k) xn *= x;
-    return B_ * (xn - 1.);
-  }
+  /// Pressure from density, eq. (4).
+  [[nodiscard]] Real pressure(Real rho) const noexcept { return B_ * (power(rho * inv_rho0_, gamma_) - 1.); }
   /// Density from pressure, the inverse of eq. (4); pressures at or below the
   /// tension limit -B map to a small positive density floor.
   [[nodiscard]] Real density(Real p) const noexcept {
@@ -44,16 +37,23 @@ class Tait {
   [[nodiscard]] Real sound_speed(Real rho) const noexcept {
     return c0_ * std::pow(rho / rho0_, 0.5 * (gamma_ - 1.));
   }
-  /// Specific elastic energy e(rho) = int_{rho0}^{rho} p / rho'^2 drho'.
+  /// Specific elastic energy e(rho) = int_{rho0}^{rho} p / rho'^2 drho'
+  ///   = B ((x^(gamma-1) - 1) / ((gamma - 1) rho0) + 1 / rho - 1 / rho0), x = rho / rho0.
   [[nodiscard]] Real specific_energy(Real rho) const noexcept {
     const Real g1 = gamma_ - 1.;
-    return B_ * ((std::pow(rho, g1) - std::pow(rho0_, g1)) / (g1 * std::pow(rho0_, gamma_)) +
-                 1. / rho - 1. / rho0_);
+    return B_ * ((power(rho * inv_rho0_, g1) - 1.) / (g1 * rho0_) + 1. / rho - inv_rho0_);
   }
 
  private:
+  /// x^e, by multiplication when e is a whole number up to 16 (gamma = 7).
+  [[nodiscard]] static Real power(Real x, Real e) noexcept {
+    if (e != std::round(e) || e < 0. || e > 16.) return std::pow(x, e);
+    Real y = 1.;
+    for (int k = 0; k < static_cast<int>(e); ++k) y *= x;
+    return y;
+  }
+
   Real rho0_, c0_, gamma_, B_, inv_rho0_;
-  int int_gamma_;  // gamma when it is a whole number up to 16, else 0
 };
 
 }  // namespace impact::sph
