@@ -368,7 +368,15 @@ Record read_foam(const fs::path& case_dir) {
         return std::vector<std::size_t>{0, column(t, c, "volIntegratealpha.water")};
       },
       tol);
+  const auto mass = series(
+      pp, schema::water_mass.name, schema::water_mass.file,
+      [](const Table& t) {
+        const Columns c = columns(t);
+        return std::vector<std::size_t>{0, column(t, c, "weightedVolIntegratealpha.water")};
+      },
+      tol);
   check_covers(minmax, (pp / schema::pressure_min_max.name).string(), dt, dt, interval, end);
+  check_covers(mass, (pp / schema::water_mass.name).string(), dt, dt, interval, end);
   check_covers(force, (pp / schema::wall_force.name).string(), dt, dt, interval, end);
   check_covers(volume, (pp / schema::water_volume.name).string(), dt, dt, interval, end);
   r.steps = static_cast<long>(minmax.size());
@@ -384,6 +392,7 @@ Record read_foam(const fs::path& case_dir) {
     r.p_max_y.push_back(m[3]);
     r.wall_force.push_back(nearest(force, t, dt, (pp / schema::wall_force.name).string())[1] / zThick);
     r.water_volume.push_back(nearest(volume, t, dt, (pp / schema::water_volume.name).string())[1] / zThick);
+    r.water_mass.push_back(nearest(mass, t, dt, (pp / schema::water_mass.name).string())[1] / zThick);
   }
 
   // Snapshots: postProcessing/snapshot<k>/<time>/.

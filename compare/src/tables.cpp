@@ -376,13 +376,16 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
     std::ostringstream ts;  // the run's other time series
     const bool energy = r->e_kinetic.size() == r->t.size();
     const bool volume = r->water_volume.size() == r->t.size();
+    const bool mass = r->water_mass.size() == r->t.size();
     ts << "t,p_max,p_max_x,p_max_y,wall_force" << (energy ? ",e_kinetic,e_potential,e_elastic" : "")
-       << (volume ? ",water_volume" : "") << (r->ct.size() == r->t.size() ? ",ct" : "") << "\n";
+       << (volume ? ",water_volume" : "") << (mass ? ",water_mass" : "")
+       << (r->ct.size() == r->t.size() ? ",ct" : "") << "\n";
     for (std::size_t i = 0; i < r->t.size(); ++i) {
       ts << num(r->t[i]) << "," << num(r->p_max[i]) << "," << num(r->p_max_x[i]) << "," << num(r->p_max_y[i]) << ","
          << num(r->wall_force[i]);
       if (energy) ts << "," << num(r->e_kinetic[i]) << "," << num(r->e_potential[i]) << "," << num(r->e_elastic[i]);
       if (volume) ts << "," << num(r->water_volume[i]);
+      if (mass) ts << "," << num(r->water_mass[i]);
       if (r->ct.size() == r->t.size()) ts << "," << num(r->ct[i]);
       ts << "\n";
     }

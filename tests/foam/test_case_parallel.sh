@@ -10,7 +10,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/np2" --np 2 --end 2e-4
 [ -f "$tmp/np2/COMPLETE" ] && [ -d "$tmp/np2/processor1" ] || { echo "no parallel run"; exit 1; }
 ls -d "$tmp"/np2/0.0* > /dev/null || { echo "reconstructPar wrote no time"; exit 1; }
-pJ=$(awk '$1 == "pJ" { print $2 }' "$tmp/serial/summary.dat")
+pJ=$(awk '$1 == "pJ" { v = $2; sub(/;.*/, "", v); print v; exit }' "$tmp/serial/system/caseSettings")
 paste "$tmp/serial/postProcessing/wallProbes/0/p" "$tmp/np2/postProcessing/wallProbes/0/p" | awk -v pJ="$pJ" '
     /^#/ { next }
     { n = NF / 2; for (i = 2; i <= n; i++) { d = $i - $(i + n); if (d < 0) d = -d; if (d > worst) worst = d } }

@@ -36,6 +36,7 @@ struct Record {
   std::vector<double> p_max, p_max_x, p_max_y;  ///< field peak (gauge) and where, at t
   std::vector<double> wall_force;           ///< gauge-pressure force on the wall per width [N/m], at t
   std::vector<double> water_volume;         ///< water volume per width [m2] at t (OpenFOAM); empty for SPH
+  std::vector<double> water_mass;           ///< water mass per width [kg/m] at t (OpenFOAM); empty for SPH
   std::vector<double> e_kinetic, e_potential, e_elastic;  ///< energy budget per width [J/m] at t (SPH); empty for OpenFOAM
   std::vector<Snapshot> snapshots;
   std::vector<double> ct;                   ///< computing time from the run's start at t [s]; empty if not recorded
