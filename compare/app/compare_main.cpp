@@ -104,8 +104,7 @@ int metrics(const Options& o) {
     int n = 0;
     for (std::size_t i = 0; i < sn.x.size(); ++i) {
       if (sn.type[i] != 0 || sn.x[i] < 0.5 || sn.x[i] > xf) continue;
-      const double ph = s.physics.gravity ? s.fluid.rho0 * s.fluid.g * std::max(0., s.geometry.h0 - sn.y[i]) : 0.;
-      const double d = sn.p[i] - ph;
+      const double d = sn.p[i] - s.hydrostatic(sn.y[i]);
       mx = std::max(mx, std::abs(d));
       s2 += d * d;
       ++n;
