@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "impact/scene/scene.hpp"
@@ -151,4 +153,37 @@ TEST(Scene, OverridesApplyAndAreRecorded) {
   EXPECT_EQ(s.sph.boundary, impact::scene::Boundary::paper);
   EXPECT_NE(s.text.find("overrides"), std::string::npos);
   EXPECT_THROW((void)impact::scene::apply_overrides(kMinimal, "min.toml", {"d0=1"}), SceneError);
+}
+
+// The file as written is checked before any override: an override that
+// replaces a bad value does not make the file pass; an override's own error
+// says it came from the overrides.
+TEST(Scene, FileIsValidatedBeforeOverrides) {
+  const auto path = std::filesystem::temp_directory_path() / "impact-scene-zero-d0.toml";
+  {
+    std::ofstream f(path);
+    f << replace(kMinimal, "[probes]", "[sph]\nd0 = 0.0\n[probes]");
+  }
+  try {
+    (void)impact::scene::load(path, {"sph.d0=0.01"});
+    ADD_FAILURE() << "a file with d0 = 0 was accepted through an override";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("impact-scene-zero-d0.toml: [sph] d0 = 0"), std::string::npos) << m;
+    EXPECT_EQ(m.find("with --set"), std::string::npos) << m;
+  }
+  {
+    std::ofstream f(path);
+    f << kMinimal;
+  }
+  try {
+    (void)impact::scene::load(path, {"sph.d0=-1"});
+    ADD_FAILURE() << "a bad override was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("(with --set overrides): [sph] d0 = -1"), std::string::npos) << e.what();
+  }
+  const auto ok = impact::scene::load(path, {"sph.d0=0.01"});
+  EXPECT_EQ(ok.sph.d0, 0.01);
+  EXPECT_EQ(ok.source, path.string());
+  std::filesystem::remove(path);
 }

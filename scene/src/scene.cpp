@@ -335,8 +335,16 @@ Scene load(const std::filesystem::path& path, const std::vector<std::string>& ov
   if (!in) throw SceneError(path.string() + ": cannot open scene file");
   std::ostringstream os;
   os << in.rdbuf();
-  return parse(apply_overrides(os.str(), path.string(), overrides), path.string(),
-               name.empty() ? path.stem().string() : name);
+  const std::string text = os.str();
+  const std::string stem = name.empty() ? path.stem().string() : name;
+  // The file as written must be a valid scene on its own: an override may
+  // change a value, never make a broken file pass.
+  Scene as_written = parse(text, path.string(), stem);
+  if (overrides.empty()) return as_written;
+  Scene s = parse(apply_overrides(text, path.string(), overrides),
+                  path.string() + " (with --set overrides)", stem);
+  s.source = path.string();
+  return s;
 }
 
 }  // namespace impact::scene
