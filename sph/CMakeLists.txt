@@ -9,6 +9,7 @@ add_library(impact_sph
   src/integrator.cpp
   src/adami_wall.cpp
   src/observables.cpp
+  src/checks.cpp
   src/geometry.cpp
   src/run.cpp)
 add_library(impact::sph ALIAS impact_sph)

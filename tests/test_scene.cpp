@@ -187,3 +187,15 @@ TEST(Scene, FileIsValidatedBeforeOverrides) {
   EXPECT_EQ(ok.source, path.string());
   std::filesystem::remove(path);
 }
+
+TEST(Scene, ChecksTableIsValidated) {
+  const auto ok = impact::scene::parse(kMinimal + "[checks]\ndensity_max = 1.1\nescape = \"remove\"\n", "ok.toml");
+  EXPECT_EQ(ok.checks.density_max, 1.1);
+  EXPECT_EQ(ok.checks.escape, impact::scene::Escape::remove);
+  EXPECT_NE(error_of(kMinimal + "[checks]\nescape = \"drop\"\n").find("[checks] escape"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[checks]\ndensity_min = 1.5\n").find("[checks] density_min = 1.5: out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[checks]\npair_min = -1\n").find("[checks] pair_min = -1: out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "[checks]\nfoo = 1\n").find("[checks] foo: unknown key"), std::string::npos);
+}

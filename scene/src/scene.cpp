@@ -30,6 +30,19 @@ const char* to_string(Front f) noexcept {
   return "?";
 }
 
+const char* to_string(Escape e) noexcept {
+  switch (e) {
+    case Escape::stop: return "stop";
+    case Escape::remove: return "remove";
+  }
+  return "?";
+}
+
+Scene::Box Scene::domain_box() const noexcept {
+  const double t = boundary_layers() * sph.d0;
+  return {-geometry.L, geometry.L + t, -t, 2. * geometry.height};
+}
+
 double Scene::hydrostatic(double y) const noexcept {
   return physics.gravity && y < geometry.h0 ? fluid.rho0 * fluid.g * (geometry.h0 - y) : 0.;
 }
@@ -197,6 +210,10 @@ void validate(const Scene& s) {
   check_range(w("probes", "interval"), s.probes.interval, 0., s.run.end_time);
   check_range(w("probes", "x_offset"), s.probes.x_offset, 0., s.geometry.L / 2., false);
   check_range(w("probes", "min_kernel_sum"), s.probes.min_kernel_sum, 0., 1.);
+  check_range(w("checks", "density_min"), s.checks.density_min, 0., 1.);
+  check_range(w("checks", "density_max"), s.checks.density_max, 1., 100.);
+  check_range(w("checks", "dt_min"), s.checks.dt_min, 0., 1., false);
+  check_range(w("checks", "pair_min"), s.checks.pair_min, 0., 1., false);
   check_range(w("foam", "cell"), s.foam.cell, 0., s.geometry.h0 / 2.);
   check_range(w("foam", "dt"), s.foam.dt, 0., s.run.end_time, false);
   if (s.foam.wall_ramp_cells < 0 || s.foam.wall_ramp_cells > 20) {
@@ -227,8 +244,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
   s.source = source;
   s.text = text;
 
-  static const std::set<std::string> tables = {"geometry", "fluid", "physics", "sph",
-                                               "run",      "probes", "foam"};
+  static const std::set<std::string> tables = {"geometry", "fluid",  "physics", "sph",
+                                               "run",      "probes", "checks",  "foam"};
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (key == "title") {
@@ -239,7 +256,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     if (!tables.count(key)) {
       throw SceneError(source + ": [" + key +
                        "]: unknown table (allowed: title, geometry, fluid, physics, sph, run, "
-                       "probes, foam)");
+                       "probes, checks, foam)");
     }
     if (!v.is_table()) throw SceneError(source + ": " + key + ": must be a table");
   }
@@ -316,6 +333,20 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("interval", s.probes.interval);
     r.get("x_offset", s.probes.x_offset);
     r.get("min_kernel_sum", s.probes.min_kernel_sum);
+    r.reject_unknown();
+  }
+  {
+    TableReader r(table("checks"), source, "checks");
+    r.get("density_min", s.checks.density_min);
+    r.get("density_max", s.checks.density_max);
+    r.get("dt_min", s.checks.dt_min);
+    r.get("pair_min", s.checks.pair_min);
+    std::string e = to_string(s.checks.escape);
+    if (r.get("escape", e)) {
+      if (e == "stop") s.checks.escape = Escape::stop;
+      else if (e == "remove") s.checks.escape = Escape::remove;
+      else r.fail("escape", "= \"" + e + "\": allowed \"stop\" or \"remove\"");
+    }
     r.reject_unknown();
   }
   {

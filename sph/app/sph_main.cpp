@@ -116,7 +116,8 @@ int main(int argc, char** argv) {
     // Stages 3-5: particles, solver, run, outputs.
     const sph::RunSummary r = sph::run(s, opt);
     std::printf("run file   %s\n", r.file.string().c_str());
-    std::printf("particles  %zu fluid, %zu boundary\n", r.n_fluid, r.n_boundary);
+    std::printf("particles  %zu fluid, %zu boundary, %ld removed for leaving the domain box\n", r.n_fluid,
+                r.n_boundary, r.removed);
     std::printf("steps      %ld to ST %.6g s\n", r.steps, r.end_time);
     std::printf("CT         %.2f s (%.1f ns per particle-step, %.3g pair interactions/s)\n", r.ct_s,
                 1e9 * r.ct_s / (static_cast<double>(r.steps) * static_cast<double>(r.n_fluid + r.n_boundary)),

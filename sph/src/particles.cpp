@@ -30,8 +30,8 @@ void Particles::add(Kind k, Real px, Real py, Real pu, Real pv, Real prho, Real 
 
 void Particles::permute(const std::vector<std::int32_t>& order, Particles& scratch) {
   auto apply = [&](auto& a, auto& tmp) {
-    tmp.resize(a.size());
-    for (std::size_t k = 0; k < a.size(); ++k) tmp[k] = a[order[k]];
+    tmp.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
     a.swap(tmp);
   };
   apply(x, scratch.x);

@@ -139,6 +139,7 @@ class RunWriter {
     h5::write_attr(root, a::ct_s, ct);
     h5::write_attr(root, a::end_time, S.time());
     h5::write_attr(root, a::pairs, static_cast<std::int64_t>(S.pair_count()));
+    h5::write_attr(root, a::removed, static_cast<std::int64_t>(S.removed()));
     h5::write_attr(root, a::status, std::string("complete"));
     h5::write_attr(root, a::complete, std::int64_t{1});
     file_.flush();
@@ -150,6 +151,7 @@ class RunWriter {
     h5::write_attr(root, a::steps, static_cast<std::int64_t>(S.steps()));
     h5::write_attr(root, a::ct_s, ct);
     h5::write_attr(root, a::end_time, S.time());
+    h5::write_attr(root, a::removed, static_cast<std::int64_t>(S.removed()));
     h5::write_attr(root, a::status, "failed: " + why);
     file_.flush();
   }
@@ -294,6 +296,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   sum.ct_s = elapsed();
   sum.end_time = S.time();
   sum.pairs = S.pair_count();
+  sum.removed = S.removed();
   out.finish(S, sum.ct_s);
   return sum;
 }

@@ -13,6 +13,9 @@
 #include <type_traits>
 #include <utility>
 
+#include "impact/scene/format.hpp"
+#include "impact/sph/checks.hpp"
+
 
 namespace impact::sph {
 
@@ -56,14 +59,16 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   for (std::size_t i = 0; i < n; ++i) {
     if (P_.kind[i] != Kind::fluid) P_.u[i] = P_.v[i] = 0.;
   }
-  sides_.resize(n);
-  rates_.resize(n);
-  predicted_.resize(n);
+  dt_floor_ = s.checks.dt_min * s.sph_dt_estimate();
   rebuild();
   refresh_state();
 }
 
 void Solver::rebuild() {
+  const std::size_t n = P_.size();
+  for (auto* a : {&rates_, &predicted_}) a->resize(n);
+  sides_.resize(n);
+  r2min_.assign(n, std::numeric_limits<Real>::infinity());
   const Real skin = opt_.skin_over_h * W_.h();
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
   P_.permute(cells_.sorted(), scratch_);
@@ -123,7 +128,7 @@ void Solver::refresh_state() {
 /// and the terms of `Mask`.
 template <int Mask>
 std::uint64_t Solver::pair_pass(Rates& out) {
-  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, Continuity{},
+  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, r2min_.data(), Continuity{},
                        PressureGradient{},
                        term_if<(Mask & kDiffusion) != 0>(diffusion_),
                        term_if<(Mask & kViscosity) != 0>(viscosity_),
@@ -160,16 +165,53 @@ const Rates& Solver::compute_rates_now() {
   return rates_;
 }
 
+void Solver::fail(std::size_t i, const std::string& what) const {
+  throw Blowup("step " + std::to_string(steps_) + ", ST " + number(t_, 6) + " s: particle " +
+               std::to_string(P_.id[i]) + " at (" + number(P_.x[i], 6) + ", " + number(P_.y[i], 6) +
+               ") m: " + what);
+}
+
+void Solver::check() const {
+  const scene::Scene::Box box = scene_.domain_box();
+  const bool box_stops = scene_.checks.escape == scene::Escape::stop;
+  if (const auto v = check_fluid(P_, scene_.checks, scene_.fluid.rho0, box_stops ? &box : nullptr, threads_))
+    fail(v->index, v->what);
+  if (const auto v = check_pairs(P_, r2min_, scene_.checks.pair_min, scene_.sph.d0, threads_))
+    fail(v->index, v->what);
+}
+
+void Solver::remove_escaped() {
+  const auto out = outside(P_, scene_.domain_box());
+  if (out.empty()) return;
+  std::vector<std::int32_t> keep;
+  keep.reserve(P_.size() - out.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (k < out.size() && out[k] == static_cast<std::int32_t>(i)) ++k;
+    else keep.push_back(static_cast<std::int32_t>(i));
+  }
+  P_.permute(keep, scratch_);
+  removed_ += static_cast<long>(out.size());
+  rebuild();
+  refresh_state();
+}
+
 Real Solver::step(Real t_target) {
+  if (scene_.checks.escape == scene::Escape::remove) remove_escaped();
   if (opt_.reorder_every > 0 && steps_ - last_rebuild_ >= opt_.reorder_every) {
     rebuild();
     refresh_state();
   }
   auto plan = [&] {
     const Real dt_cfl = rates(rates_);  // rates at n
-    if (!(dt_cfl > 1e-9 * W_.h() / scene_.fluid.c0) || !std::isfinite(dt_cfl)) {
-      throw std::runtime_error("time step collapsed to " + std::to_string(dt_cfl) + " s at step " +
-                               std::to_string(steps_) + ", ST " + std::to_string(t_) + " s");
+    if (!(dt_cfl >= dt_floor_) || !std::isfinite(dt_cfl)) {
+      // The particle that sets the step: the largest zeta among the fluid.
+      std::size_t worst = 0;
+      for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.kind[i] == Kind::fluid && rates_[i].zeta > rates_[worst].zeta) worst = i;
+      fail(worst, "time step " + number(dt_cfl, 4) + " s below " + number(scene_.checks.dt_min) +
+                      " of the initial estimate " + number(scene_.sph_dt_estimate(), 4) +
+                      " s ([checks] dt_min); this particle sets it");
     }
     const Landing l = landing_step(dt_cfl, t_target - t_);
     if (!(l.dt > 0.)) throw std::runtime_error("step: target time is not ahead of the current time");
@@ -186,6 +228,7 @@ Real Solver::step(Real t_target) {
   rates(predicted_);  // rates at the predicted state
   integrator_.correct(P_, rates_, predicted_, l.dt);
   refresh_state();
+  check();
   t_ = l.lands ? t_target : t_ + l.dt;
   dt_ = l.dt;
   ++steps_;

@@ -36,6 +36,7 @@ inline constexpr const char* steps = "steps";
 inline constexpr const char* ct_s = "ct_s";
 inline constexpr const char* end_time = "end_time";
 inline constexpr const char* pairs = "pairs";
+inline constexpr const char* removed = "removed";  ///< fluid particles removed for leaving the domain box
 }  // namespace attr
 
 /// The wall probes: `probes/heights`, with attributes x, min_kernel_sum, rule.

@@ -93,6 +93,23 @@ struct Probes {
   double min_kernel_sum = 0.1;  ///< below this Shepard sum (sum W V) a probe reads as empty
 };
 
+/// What a particle leaving the domain box does to an SPH run.
+enum class Escape {
+  stop,    ///< the run stops, naming the particle
+  remove,  ///< the particle is removed and counted
+};
+
+[[nodiscard]] const char* to_string(Escape e) noexcept;
+
+/// [checks]: when an SPH run stops as failed (checked every step).
+struct Checks {
+  double density_min = 0.8;   ///< fluid density below this many rho0 stops the run
+  double density_max = 1.25;  ///< fluid density above this many rho0 stops the run
+  double dt_min = 1e-3;       ///< a step below this fraction of the initial estimate stops the run
+  double pair_min = 0.05;     ///< two fluid particles closer than this many d0 stop the run (clumping)
+  Escape escape = Escape::stop;  ///< a fluid particle outside the domain box
+};
+
 /// [foam]: the Eulerian case.
 struct Foam {
   double cell = 0.01;        ///< square cell size [m]
@@ -117,6 +134,7 @@ struct Scene {
   Sph sph;
   Run run;
   Probes probes;
+  Checks checks;
   Foam foam;
 
   // Derived values.
@@ -136,6 +154,12 @@ struct Scene {
   [[nodiscard]] int fluid_ny() const noexcept;
   /// Boundary layers needed to fill the kernel support 2h.
   [[nodiscard]] int boundary_layers() const noexcept;
+  /// The SPH domain box a fluid particle must stay in: -L <= x <= L + t and
+  /// -t <= y <= 2 height, t the boundary thickness (boundary_layers() d0).
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  [[nodiscard]] Box domain_box() const noexcept;
   /// Estimate of the initial SPH time step, eq. (7) with |v| = v0, zeta = 0.
   [[nodiscard]] double sph_dt_estimate() const noexcept;
   /// Eulerian time step: foam.dt, or 0.3 cell / c0 when unset.

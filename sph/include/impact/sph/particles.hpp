@@ -33,8 +33,9 @@ struct Particles {
   void add(Kind k, Real px, Real py, Real pu, Real pv, Real prho, Real pmass, Real pnx = 0.,
            Real pny = 0.);
   [[nodiscard]] std::size_t count(Kind k) const noexcept;
-  /// Reorder every array so that particle k becomes order[k]; `scratch` is
-  /// reused storage (no allocation once it has the size).
+  /// Reorder every array so that particle k becomes order[k] (a shorter
+  /// `order` drops the particles it leaves out); `scratch` is reused storage
+  /// (no allocation once it has the size).
   void permute(const std::vector<std::int32_t>& order, Particles& scratch);
   [[nodiscard]] std::size_t count_fluid() const noexcept { return count(Kind::fluid); }
   [[nodiscard]] std::size_t count_boundary() const noexcept { return size() - count_fluid(); }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -36,18 +37,21 @@ using Rates = std::vector<Rate>;
 template <class... Terms>
 class RatesVisitor {
  public:
+  /// `r2min[i]` receives the squared distance from fluid particle i to the
+  /// nearest fluid particle among the pairs visited from i (for the checks).
   RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, Rates& out,
-               const Terms&... terms)
-      : sides_(sides), kind_(kind), W_(W), out_(out.data()), terms_(terms...) {}
+               Real* r2min, const Terms&... terms)
+      : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), terms_(terms...) {}
 
   struct Acc {
     PairSide a;
     bool fluid;
     Rate sum;
+    Real r2min;
   };
 
   [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
-    return {sides_[i], kind_[i] == Kind::fluid, {}};
+    return {sides_[i], kind_[i] == Kind::fluid, {}, std::numeric_limits<Real>::infinity()};
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
@@ -73,6 +77,7 @@ class RatesVisitor {
     acc.sum.ax += ca * rx;
     acc.sum.ay += ca * ry;
     acc.sum.zeta = std::max(acc.sum.zeta, z);
+    acc.r2min = std::min(acc.r2min, (acc.fluid && b_fluid) ? r2 : std::numeric_limits<Real>::infinity());
     Rate& o = out_[j];
     o.dlr += s.dlr_b;
     o.ax -= cb * rx;
@@ -86,6 +91,7 @@ class RatesVisitor {
     o.ax += acc.sum.ax;
     o.ay += acc.sum.ay;
     o.zeta = std::max(o.zeta, acc.sum.zeta);
+    r2min_[i] = acc.r2min;
   }
 
  private:
@@ -93,6 +99,7 @@ class RatesVisitor {
   const Kind* kind_;
   const CubicSpline& W_;
   Rate* out_;
+  Real* r2min_;
   std::tuple<Terms...> terms_;
 };
 

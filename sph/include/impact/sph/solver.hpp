@@ -61,6 +61,8 @@ class Solver {
   [[nodiscard]] Real gravity() const noexcept { return g_; }
   /// Particle pairs visited so far (each pair once per rate evaluation).
   [[nodiscard]] std::uint64_t pair_count() const noexcept { return pairs_; }
+  /// Fluid particles removed so far for leaving the domain box ([checks] escape = "remove").
+  [[nodiscard]] long removed() const noexcept { return removed_; }
 
   /// \brief Rates of the current state (for tests).
   const Rates& compute_rates_now();
@@ -70,6 +72,9 @@ class Solver {
 
   void refresh_state();  // rho, p (eq. 4), 1/rho, V, p/rho^2 from log rho; the wall (Adami)
   void rebuild();         // cell list, arrays in cell order, pair list
+  void remove_escaped();  // [checks] escape = "remove"
+  void check() const;     // the [checks] of the state; throws Blowup
+  [[noreturn]] void fail(std::size_t i, const std::string& what) const;
   [[nodiscard]] bool stale_after(Real dt) const;  // would the predictor take a particle past the skin?
   Real rates(Rates& out);  // the rates of the current state; returns the eq. (7) step
   template <int Mask>
@@ -108,9 +113,12 @@ class Solver {
   long steps_ = 0;
   std::uint64_t pairs_ = 0;
   long last_rebuild_ = 0;
+  long removed_ = 0;
+  Real dt_floor_ = 0.;  // [checks] dt_min times the initial estimate
 
   std::vector<PairSide> sides_;  // what the pair terms read, per particle
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
+  std::vector<Real> r2min_;          // squared distance to the nearest fluid neighbour (checks)
 };
 
 }  // namespace impact::sph
