@@ -95,9 +95,9 @@ TEST(Checks, NonFiniteStateIsNamed) {
   const Tait eos(1000., 100., 7.);
   add_fluid_block(P, 0., 0.1, 0., 0.1, 0.01, 0., 0., eos, [](double) { return 0.; });
   scene::Checks c;
-  EXPECT_FALSE(check_fluid(P, c, 1000., nullptr, 1));
+  EXPECT_FALSE(check_state(P, c, 1000., 0.01, nullptr, nullptr, 1));
   P.v[37] = std::numeric_limits<double>::quiet_NaN();
-  const auto v = check_fluid(P, c, 1000., nullptr, 2);
+  const auto v = check_state(P, c, 1000., 0.01, nullptr, nullptr, 2);
   ASSERT_TRUE(v);
   EXPECT_EQ(v->index, 37u);
   EXPECT_NE(v->what.find("non-finite"), std::string::npos) << v->what;

@@ -174,9 +174,8 @@ void Solver::fail(std::size_t i, const std::string& what) const {
 void Solver::check() const {
   const scene::Scene::Box box = scene_.domain_box();
   const bool box_stops = scene_.checks.escape == scene::Escape::stop;
-  if (const auto v = check_fluid(P_, scene_.checks, scene_.fluid.rho0, box_stops ? &box : nullptr, threads_))
-    fail(v->index, v->what);
-  if (const auto v = check_pairs(P_, r2min_, scene_.checks.pair_min, scene_.sph.d0, threads_))
+  if (const auto v = check_state(P_, scene_.checks, scene_.fluid.rho0, scene_.sph.d0,
+                                 box_stops ? &box : nullptr, &r2min_, threads_))
     fail(v->index, v->what);
 }
 

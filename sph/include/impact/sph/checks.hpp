@@ -28,17 +28,14 @@ class Blowup : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// \brief Finite state, the density band and (when `box` is given) the
-///        domain box, over the fluid particles.
-[[nodiscard]] std::optional<Violation> check_fluid(const Particles& P, const scene::Checks& c,
-                                                   Real rho0, const scene::Scene::Box* box,
-                                                   int threads);
-
-/// \brief Two fluid particles closer than `pair_min` d0: `r2min[i]` is the
-///        squared distance from fluid particle i to its nearest fluid
-///        neighbour among the pairs visited from i.
-[[nodiscard]] std::optional<Violation> check_pairs(const Particles& P, const std::vector<Real>& r2min,
-                                                   Real min_distance, Real d0, int threads);
+/// \brief In one pass: finite state, the density band and (when `box` is
+///        given) the domain box over the fluid particles, and (when `r2min`
+///        is given) no two particles closer than `c.pair_min` d0, r2min[i]
+///        being the squared distance from particle i to its nearest neighbour
+///        among the pairs visited from i.
+[[nodiscard]] std::optional<Violation> check_state(const Particles& P, const scene::Checks& c, Real rho0,
+                                                   Real d0, const scene::Scene::Box* box,
+                                                   const std::vector<Real>* r2min, int threads);
 
 /// \brief Fluid particles outside the box, by index.
 [[nodiscard]] std::vector<std::int32_t> outside(const Particles& P, const scene::Scene::Box& box);

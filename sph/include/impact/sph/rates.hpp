@@ -37,8 +37,8 @@ using Rates = std::vector<Rate>;
 template <class... Terms>
 class RatesVisitor {
  public:
-  /// `r2min[i]` receives the squared distance from fluid particle i to the
-  /// nearest fluid particle among the pairs visited from i (for the checks).
+  /// `r2min[i]` receives the squared distance from particle i to the nearest
+  /// particle among the pairs visited from i (for the checks).
   RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, Rates& out,
                Real* r2min, const Terms&... terms)
       : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), terms_(terms...) {}
@@ -77,7 +77,7 @@ class RatesVisitor {
     acc.sum.ax += ca * rx;
     acc.sum.ay += ca * ry;
     acc.sum.zeta = std::max(acc.sum.zeta, z);
-    acc.r2min = std::min(acc.r2min, (acc.fluid && b_fluid) ? r2 : std::numeric_limits<Real>::infinity());
+    acc.r2min = std::min(acc.r2min, r2);
     Rate& o = out_[j];
     o.dlr += s.dlr_b;
     o.ax -= cb * rx;

@@ -118,7 +118,7 @@ class Solver {
 
   std::vector<PairSide> sides_;  // what the pair terms read, per particle
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
-  std::vector<Real> r2min_;          // squared distance to the nearest fluid neighbour (checks)
+  std::vector<Real> r2min_;          // squared distance to the nearest listed neighbour (checks)
 };
 
 }  // namespace impact::sph
