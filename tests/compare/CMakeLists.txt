@@ -18,21 +18,22 @@ target_compile_definitions(test_sph_reader PRIVATE
   SPH_RUN_FILE="${_runs}/sph/coarse.h5" COARSE_SCENE="${_coarse}")
 gtest_discover_tests(test_sph_reader PROPERTIES LABELS compare FIXTURES_REQUIRED compare_sph)
 
-# OpenFOAM: the coarse case to 2e-4 s three ways (about 15 s in all)
-if(IMPACT_COMPRESSIBLE_INTER_FOAM)
-  add_test(NAME compare_foam_runs
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_foam_runs.sh ${_impact_root} ${_coarse} ${_runs}/foam)
-  set_tests_properties(compare_foam_runs PROPERTIES
-    FIXTURES_SETUP compare_foam LABELS "compare;foam"
-    ENVIRONMENT "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/.."
-    TIMEOUT 300 RUN_SERIAL TRUE)
+# OpenFOAM: the coarse case to 2e-4 s three ways (about 15 s in all). Always
+# registered: without OpenFOAM the fixture and the reader tests report as
+# skipped.
+add_test(NAME compare_foam_runs
+  COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh --
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/make_foam_runs.sh ${_impact_root} ${_coarse} ${_runs}/foam)
+set_tests_properties(compare_foam_runs PROPERTIES
+  FIXTURES_SETUP compare_foam LABELS "compare;foam"
+  ENVIRONMENT "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/.."
+  TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
-  add_executable(test_foam_reader test_foam_reader.cpp)
-  target_link_libraries(test_foam_reader PRIVATE impact::compare GTest::gtest_main impact::warnings)
-  target_compile_definitions(test_foam_reader PRIVATE
-    FOAM_RUNS_DIR="${_runs}/foam" COARSE_SCENE="${_coarse}")
-  # (gtest_add_tests: its list of tests takes a list-valued LABELS)
-  gtest_add_tests(TARGET test_foam_reader TEST_LIST _foam_reader_tests)
-  set_tests_properties(${_foam_reader_tests} PROPERTIES
-    LABELS "compare;foam" FIXTURES_REQUIRED compare_foam)
-endif()
+add_executable(test_foam_reader test_foam_reader.cpp)
+target_link_libraries(test_foam_reader PRIVATE impact::compare GTest::gtest_main impact::warnings)
+target_compile_definitions(test_foam_reader PRIVATE
+  FOAM_RUNS_DIR="${_runs}/foam" COARSE_SCENE="${_coarse}" NEEDS_SH="${_impact_root}/tests/needs.sh")
+# (gtest_add_tests: its list of tests takes a list-valued LABELS)
+gtest_add_tests(TARGET test_foam_reader TEST_LIST _foam_reader_tests)
+set_tests_properties(${_foam_reader_tests} PROPERTIES
+  LABELS "compare;foam" FIXTURES_REQUIRED compare_foam SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

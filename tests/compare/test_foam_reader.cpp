@@ -3,6 +3,8 @@
 ///        compare_foam_runs fixture): a straight run, a restarted one and a
 ///        2-rank one; and its refusals on damaged copies of the straight run.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,6 +28,16 @@ using impact::compare::Record;
 namespace {
 
 const fs::path kRuns = FOAM_RUNS_DIR;
+
+/// The runs exist only where OpenFOAM does (tests/needs.sh decides, as for
+/// the fixture that makes them): without it each test reports as skipped.
+bool foam_available() {
+  static const bool ok =
+      std::system("bash " NEEDS_SH " compressibleInterFoam blockMesh -- true > /dev/null 2>&1") == 0;
+  return ok;
+}
+#define SKIP_WITHOUT_FOAM() \
+  if (!foam_available()) GTEST_SKIP() << "compressibleInterFoam not found on PATH"
 
 const impact::scene::Scene& scene() {
   static const impact::scene::Scene s = impact::scene::load(COARSE_SCENE);
@@ -80,6 +92,7 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
 }  // namespace
 
 TEST(FoamReader, ReadsTheStraightRun) {
+  SKIP_WITHOUT_FOAM();
   const Record& r = run("serial");
   EXPECT_EQ(r.solver, "foam");
   ASSERT_EQ(r.heights.size(), scene().probes.heights.size());
@@ -114,6 +127,7 @@ TEST(FoamReader, ReadsTheStraightRun) {
 // mesh's start-up overshoot (from 0.42 h0/c0, the window foam-post uses), in
 // every sample.
 TEST(FoamReader, BedProbePlateauIsJoukowsky) {
+  SKIP_WITHOUT_FOAM();
   const Record& r = run("serial");
   const double ta = acoustic_time();
   double sum = 0.;
@@ -132,6 +146,7 @@ TEST(FoamReader, BedProbePlateauIsJoukowsky) {
 }
 
 TEST(FoamReader, FieldPeakBoundsTheProbes) {
+  SKIP_WITHOUT_FOAM();
   const Record& r = run("serial");
   const double L = scene().geometry.L, top = scene().geometry.height;
   for (std::size_t i = 0; i < r.t.size(); ++i) {
@@ -144,6 +159,7 @@ TEST(FoamReader, FieldPeakBoundsTheProbes) {
 }
 
 TEST(FoamReader, WaterVolumeIsConservedBeforeTheAcousticTime) {
+  SKIP_WITHOUT_FOAM();
   const Record& r = run("serial");
   const double v0 = scene().geometry.h0 * scene().geometry.L;
   for (std::size_t i = 0; i < r.t.size(); ++i) {
@@ -157,6 +173,7 @@ TEST(FoamReader, WaterVolumeIsConservedBeforeTheAcousticTime) {
 }
 
 TEST(FoamReader, SnapshotsOfTheMidPlane) {
+  SKIP_WITHOUT_FOAM();
   const Record& r = run("serial");
   ASSERT_EQ(r.snapshots.size(), 2u);  // run.snapshot_times = [5e-5, 1.5e-4]
   EXPECT_NEAR(r.snapshots[0].t, 5e-5, 0.5 * 5.36e-6);
@@ -190,6 +207,7 @@ TEST(FoamReader, SnapshotsOfTheMidPlane) {
 // but solver state that the time folder does not hold): 1.1e-3 p_J at the
 // first step after T, growing to 2.5e-2 p_J at 2e-4 s.
 TEST(FoamReader, RestartedRunJoinsItsFolders) {
+  SKIP_WITHOUT_FOAM();
   const Record& a = run("serial");
   const Record& b = run("restart");
   ASSERT_EQ(b.t.size(), a.t.size());
@@ -234,6 +252,7 @@ TEST(FoamReader, RestartedRunJoinsItsFolders) {
 // The 2-rank run (processor columns in fieldMinMax) agrees with the serial
 // one to 1e-4 p_J: the linear solvers are not bitwise the same on a split domain.
 TEST(FoamReader, TwoRankRunAgreesWithSerial) {
+  SKIP_WITHOUT_FOAM();
   const Record& a = run("serial");
   const Record& b = run("np2");
   ASSERT_EQ(b.t.size(), a.t.size());
@@ -262,12 +281,14 @@ TEST(FoamReader, TwoRankRunAgreesWithSerial) {
 // Refusals, each naming what is wrong.
 
 TEST(FoamReaderRefuses, MissingFolder) {
+  SKIP_WITHOUT_FOAM();
   const fs::path d = kRuns / "no-such-run";
   const std::string m = refusal(d);
   EXPECT_NE(m.find(d.string()), std::string::npos) << m;
 }
 
 TEST(FoamReaderRefuses, RunWithoutCompleteMarker) {
+  SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_serial("incomplete");
   fs::remove(d / "COMPLETE");
   const std::string m = refusal(d);
@@ -277,6 +298,7 @@ TEST(FoamReaderRefuses, RunWithoutCompleteMarker) {
 }
 
 TEST(FoamReaderRefuses, ProbeFileCutMidLine) {
+  SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_serial("cut");
   const fs::path f = d / "postProcessing/wallProbes/0/p";
   std::string text;
@@ -297,6 +319,7 @@ TEST(FoamReaderRefuses, ProbeFileCutMidLine) {
 }
 
 TEST(FoamReaderRefuses, SeriesThatStopsShort) {
+  SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_serial("short");
   const fs::path f = d / "postProcessing/pressureMinMax/0/fieldMinMax.dat";
   std::vector<std::string> lines;
@@ -316,6 +339,7 @@ TEST(FoamReaderRefuses, SeriesThatStopsShort) {
 }
 
 TEST(FoamReaderRefuses, MissingFunctionObjectFile) {
+  SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_serial("noforce");
   fs::remove(d / "postProcessing/wallForce/0/force.dat");
   const std::string m = refusal(d);

@@ -10,21 +10,18 @@ target_compile_definitions(foam_settings_test PRIVATE
 add_test(NAME foam_settings COMMAND foam_settings_test)
 set_tests_properties(foam_settings PROPERTIES LABELS foam)
 
-find_program(IMPACT_COMPRESSIBLE_INTER_FOAM compressibleInterFoam)
-if(IMPACT_COMPRESSIBLE_INTER_FOAM)
-  # Allrun finds foam-settings in $IMPACT_BUILD_DIR/foam_case/
-  set(_foam_env "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/..")
-  foreach(_t coarse parallel failure ramp)
-    add_test(NAME foam_case_${_t}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_case_${_t}.sh
-              ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(foam_case_${_t} PROPERTIES
-      LABELS foam ENVIRONMENT "${_foam_env}" TIMEOUT 300 RUN_SERIAL TRUE)
-  endforeach()
-else()
-  message(STATUS "compressibleInterFoam not found: the OpenFOAM case tests are skipped")
-endif()
+# Always registered: without OpenFOAM on PATH they report as skipped
+# (tests/needs.sh exits 77), so the summary says how many did not run.
+# Allrun finds foam-settings in $IMPACT_BUILD_DIR/foam_case/
+set(_foam_env "IMPACT_BUILD_DIR=$<TARGET_FILE_DIR:foam-settings>/..")
+foreach(_t coarse parallel failure ramp)
+  add_test(NAME foam_case_${_t}
+    COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh --
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/test_case_${_t}.sh ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(foam_case_${_t} PROPERTIES
+    LABELS foam ENVIRONMENT "${_foam_env}" TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endforeach()
 
 # The template's literal names against the case schema.
 add_executable(case_schema_test case_schema_test.cpp)

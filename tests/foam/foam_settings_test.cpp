@@ -150,10 +150,7 @@ TEST(FoamSettings, BadOverrideIsRefusedWithTheSceneLibraryMessage) {
   const std::vector<std::string> overrides{"fluid.c0=-1.0"};
   std::string want;
   try {
-    std::ifstream in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    (void)scene::parse(scene::apply_overrides(text.str(), file, overrides), file, "impact-c1400");
+    (void)scene::load(file, overrides);
     FAIL() << "c0 = -1 was accepted by the scene library";
   } catch (const scene::SceneError& err) {
     want = err.what();

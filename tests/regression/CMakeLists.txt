@@ -2,14 +2,11 @@
 # through both real solvers and `compare check`, and the whole pipeline
 # through `Allrun --quick` in a temporary folder.
 get_filename_component(_impact_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-find_program(IMPACT_GNUPLOT gnuplot)
-if(IMPACT_COMPRESSIBLE_INTER_FOAM AND IMPACT_GNUPLOT)
-  add_test(NAME regression_tiny
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tiny.sh ${_impact_root} ${PROJECT_BINARY_DIR})
-  add_test(NAME regression_allrun_quick
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_allrun_quick.sh ${_impact_root} ${PROJECT_BINARY_DIR})
-  set_tests_properties(regression_tiny regression_allrun_quick PROPERTIES
-    LABELS regression TIMEOUT 900 RUN_SERIAL TRUE)
-else()
-  message(STATUS "compressibleInterFoam or gnuplot not found: the regression tests are skipped")
-endif()
+# Always registered: without OpenFOAM or gnuplot they report as skipped.
+foreach(_t tiny allrun_quick)
+  add_test(NAME regression_${_t}
+    COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh gnuplot --
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${_t}.sh ${_impact_root} ${PROJECT_BINARY_DIR})
+  set_tests_properties(regression_${_t} PROPERTIES
+    LABELS regression TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endforeach()
