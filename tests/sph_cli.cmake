@@ -48,6 +48,9 @@ expect_exit("bad override" ${EXIT_BAD_SCENE} "\\[sph\\] boundary"
 expect_exit("unknown key" ${EXIT_BAD_SCENE} "\\[sph\\] nope: unknown key"
   ${SPH} run ${scene} --out ${WORK}/out --set sph.nope=1)
 
+# A scene too large for the machine is refused before anything is built.
+expect_exit("memory guard" ${EXIT_BAD_SCENE} "SPH particles need about .* GB, more than 80 % of the"
+  ${SPH} run ${SRC}/scenes/impact-c1400.toml --out ${WORK}/out --set sph.d0=0.00005)
 if(EXISTS ${WORK}/out)
   file(GLOB written ${WORK}/out/*)
   if(written)

@@ -4,6 +4,7 @@
 #include "case_schema.hpp"
 
 #include "impact/scene/format.hpp"
+#include "impact/scene/resources.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -42,6 +43,8 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
     throw scene::SceneError(s.source + ": end time " + num(end) + " s must exceed the time step " +
                             num(c.dt) + " s");
   }
+  // compressibleInterFoam keeps some 60 fields and matrices per cell: about 4 kB.
+  scene::require_memory(s, "OpenFOAM cells", static_cast<double>(c.nx) * c.ny, 4000.);
   c.n_steps = std::max(1L, std::lround(end / c.dt));
   c.end_time = static_cast<double>(c.n_steps) * c.dt;
   c.water_R = s.fluid.c0 * s.fluid.c0 / kTemperature;

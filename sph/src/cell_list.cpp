@@ -34,6 +34,14 @@ void CellList::build(const std::vector<Real>& x, const std::vector<Real>& y, Rea
   if (!std::isfinite(xmin + xmax + ymin + ymax)) {
     throw std::runtime_error("cell list: non-finite particle position");
   }
+  // The grid's size is checked before it is converted to int.
+  const double nx_real = (xmax - xmin) / min_cell + 1.;
+  const double ny_real = per.y ? per.period() / min_cell : (ymax - ymin) / min_cell + 1.;
+  if (!(nx_real * ny_real <= 2e8)) {
+    throw std::runtime_error("cell list: particles spread over " + std::to_string(xmax - xmin) + " x " +
+                             std::to_string(ymax - ymin) + " m need more than 2e8 cells of " +
+                             std::to_string(min_cell) + " m (a particle has escaped?)");
+  }
   sx_ = min_cell;
   x0_ = xmin;
   ncx_ = static_cast<int>((xmax - xmin) / sx_) + 1;

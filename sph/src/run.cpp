@@ -14,6 +14,7 @@
 
 #include "impact/h5/h5.hpp"
 #include "impact/h5/run_file.hpp"
+#include "impact/scene/resources.hpp"
 #include "impact/sph/geometry.hpp"
 #include "impact/sph/observables.hpp"
 #include "impact/sph/version.hpp"
@@ -225,6 +226,11 @@ std::string fmt_time(double s) {
 RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   const double t_end = opt.end_time.value_or(s.run.end_time);
   if (!(t_end > 0.)) throw RunError("end time must be positive");
+  // Particle arrays, the pair list (about 15 entries each), cell list,
+  // integrator and rates: about 450 bytes per particle.
+  const double n_est = static_cast<double>(s.fluid_nx()) * s.fluid_ny() +
+                       s.boundary_layers() * (s.fluid_nx() + s.geometry.height / s.sph.d0 + 2. * s.boundary_layers());
+  scene::require_memory(s, "SPH particles", n_est, 450.);
   Solver S(s, build_impact(s));
   RunWriter out(s, S, opt.out_dir);
 
