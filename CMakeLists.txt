@@ -7,6 +7,12 @@ endif()
 
 option(IMPACT_BUILD_TESTS "Build the test suite" ON)
 option(IMPACT_BUILD_BENCH "Build the benchmarks" ON)
+option(IMPACT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(IMPACT_SANITIZE)
+  # Every target, libraries included: a report stops the program (no recovery).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ImpactWarnings)

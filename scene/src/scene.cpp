@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 
@@ -116,6 +117,22 @@ class TableReader {
       }
     }
     return true;
+  }
+
+  /// A string key naming one of `options` (by their to_string names).
+  template <class E>
+  void choice(const std::string& key, E& out, std::initializer_list<E> options) {
+    std::string name = to_string(out);
+    if (!get(key, name)) return;
+    std::string allowed;
+    for (const E o : options) {
+      if (name == to_string(o)) {
+        out = o;
+        return;
+      }
+      allowed += std::string(allowed.empty() ? "" : " or ") + "\"" + to_string(o) + "\"";
+    }
+    fail(key, "= \"" + name + "\": allowed " + allowed);
   }
 
   template <class T>
@@ -305,18 +322,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("lj_p2", s.sph.lj_p2);
     r.get("riemann_eta", s.sph.riemann_eta);
     r.get("threads", s.sph.threads);
-    std::string b = to_string(s.sph.boundary);
-    if (r.get("boundary", b)) {
-      if (b == "paper") s.sph.boundary = Boundary::paper;
-      else if (b == "adami") s.sph.boundary = Boundary::adami;
-      else r.fail("boundary", "= \"" + b + "\": allowed \"paper\" or \"adami\"");
-    }
-    std::string fr = to_string(s.sph.front);
-    if (r.get("front", fr)) {
-      if (fr == "none") s.sph.front = Front::none;
-      else if (fr == "riemann") s.sph.front = Front::riemann;
-      else r.fail("front", "= \"" + fr + "\": allowed \"none\" or \"riemann\"");
-    }
+    r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami});
+    r.choice("front", s.sph.front, {Front::none, Front::riemann});
     r.reject_unknown();
   }
   {
@@ -341,12 +348,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("density_max", s.checks.density_max);
     r.get("dt_min", s.checks.dt_min);
     r.get("pair_min", s.checks.pair_min);
-    std::string e = to_string(s.checks.escape);
-    if (r.get("escape", e)) {
-      if (e == "stop") s.checks.escape = Escape::stop;
-      else if (e == "remove") s.checks.escape = Escape::remove;
-      else r.fail("escape", "= \"" + e + "\": allowed \"stop\" or \"remove\"");
-    }
+    r.choice("escape", s.checks.escape, {Escape::stop, Escape::remove});
     r.reject_unknown();
   }
   {

@@ -133,18 +133,12 @@ class CellList {
       const std::int32_t i = sorted_[k];
       const Real xi = x[i], yi = y[i];
       auto a = v.begin(i);
-      for (std::int32_t kk = k + 1; kk < kend; ++kk) {
-        const std::int32_t j = sorted_[kk];
-        const Real rx = xi - x[j], ry = yi - y[j];
-        const Real r2 = rx * rx + ry * ry;
-        if (r2 < r2max) {
-          v.pair(a, j, rx, ry, r2);
-          ++pairs;
-        }
-      }
-      for (int s = 0; s < ns; ++s) {
-        const Real yi_s = yi - st[s].shift_y;
-        for (std::int32_t kk = start_[st[s].cell]; kk < start_[st[s].cell + 1]; ++kk) {
+      // The later particles of i's own cell, then the forward cells.
+      for (int s = -1; s < ns; ++s) {
+        const std::int32_t b = s < 0 ? k + 1 : start_[st[s].cell];
+        const std::int32_t e = s < 0 ? kend : start_[st[s].cell + 1];
+        const Real yi_s = s < 0 ? yi : yi - st[s].shift_y;
+        for (std::int32_t kk = b; kk < e; ++kk) {
           const std::int32_t j = sorted_[kk];
           const Real rx = xi - x[j], ry = yi_s - y[j];
           const Real r2 = rx * rx + ry * ry;
