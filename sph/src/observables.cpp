@@ -29,15 +29,17 @@ FieldPeak field_peak(const Particles& P) {
 }
 
 Energy energy(const Particles& P, const Tait& eos, Real g) {
-  Energy e;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  Real kinetic = 0., potential = 0., elastic = 0.;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) reduction(+ : kinetic, potential, elastic)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     const Real m = P.mass[i];
-    e.kinetic += 0.5 * m * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
-    e.potential += m * g * P.y[i];
-    e.elastic += m * eos.specific_energy(P.rho[i]);
+    kinetic += 0.5 * m * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+    potential += m * g * P.y[i];
+    elastic += m * eos.specific_energy(P.rho[i]);
   }
-  return e;
+  return {kinetic, potential, elastic};
 }
 
 Vec2 momentum(const Particles& P) {

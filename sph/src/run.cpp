@@ -273,12 +273,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
     while (S.time() < t_end - tol) {
       double target = std::min(t_end, static_cast<double>(k_sample) * dts);
       if (k_snap < snaps.size()) target = std::min(target, snaps[k_snap]);
-      S.step(target);
-      const bool at_output = S.time() + tol >= target;
-      if (at_output && !finite(S.particles())) {
-        throw RunError("non-finite particle state at step " + std::to_string(S.steps()) +
-                       ", ST " + std::to_string(S.time()) + " s");
-      }
+      S.step(target);  // checks the state ([checks]) at every step
       observe();
       if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() >=
                               opt.progress_every_s) {
@@ -289,9 +284,6 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
                      s.name.c_str(), S.steps(), S.time(), S.last_dt(), fmt_time(el).c_str(),
                      fmt_time(eta).c_str());
       }
-    }
-    if (!finite(S.particles())) {
-      throw RunError("non-finite particle state at step " + std::to_string(S.steps()));
     }
   } catch (const std::exception& e) {
     out.fail(S, e.what(), elapsed());
