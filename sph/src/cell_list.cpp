@@ -83,9 +83,6 @@ int CellList::cell_of(Real px, Real py) const noexcept {
   return index(ix, iy);
 }
 
-int CellList::stencil(int c, std::array<CellRef, 9>& out) const noexcept {
-  return stencil_ij(c / ncy_, c % ncy_, out);
-}
 
 int CellList::stencil_at(Real px, Real py, std::array<CellRef, 9>& out) const noexcept {
   if (ncx_ == 0) return 0;

@@ -50,12 +50,4 @@ Vec2 momentum(const Particles& P) {
   return m;
 }
 
-bool finite(const Particles& P) {
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    if (!std::isfinite(P.x[i] + P.y[i] + P.u[i] + P.v[i] + P.log_rho[i] + P.p[i])) return false;
-  }
-  return true;
-}
-
 }  // namespace impact::sph

@@ -58,8 +58,6 @@ class CellList {
   [[nodiscard]] std::int32_t start(int c) const noexcept { return start_[c]; }
   /// Particle indices ordered by cell.
   [[nodiscard]] const std::vector<std::int32_t>& sorted() const noexcept { return sorted_; }
-  /// The up-to-nine cells around cell c (fewer at non-periodic edges).
-  [[nodiscard]] int stencil(int c, std::array<CellRef, 9>& out) const noexcept;
   /// Stencil around an arbitrary point (probes); the point may lie outside the grid.
   [[nodiscard]] int stencil_at(Real px, Real py, std::array<CellRef, 9>& out) const noexcept;
 

@@ -1,6 +1,6 @@
 /// \file observables.hpp
 /// \brief What is measured of the particles (SPEC section 4): probe
-///        pressure, the field peak, energy, momentum, and a finiteness check.
+///        pressure, the field peak, energy and momentum.
 #pragma once
 
 #include "impact/sph/cell_list.hpp"
@@ -38,7 +38,5 @@ struct ProbeReading {
 [[nodiscard]] Energy energy(const Particles& P, const Tait& eos, Real g);
 /// \brief Total momentum of the fluid [kg m/s per m].
 [[nodiscard]] Vec2 momentum(const Particles& P);
-/// \brief True when every fluid particle's state is finite.
-[[nodiscard]] bool finite(const Particles& P);
 
 }  // namespace impact::sph
