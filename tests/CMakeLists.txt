@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Unit tests of each room, one executable per room.
-add_executable(test_scene test_scene.cpp)
+add_executable(test_scene test_scene.cpp test_scene_bad_input.cpp)
 target_link_libraries(test_scene PRIVATE impact::scene GTest::gtest_main impact::warnings)
 target_compile_definitions(test_scene PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_scene PROPERTIES LABELS unit)
