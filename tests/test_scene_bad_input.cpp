@@ -4,8 +4,10 @@
 ///        the paper scene with one edit stands for each kind of mistake.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -112,4 +114,44 @@ TEST(SceneBadInput, EveryRowIsRefusedWithANamedError) {
 TEST(SceneBadInput, MissingAndUnreadableFiles) {
   EXPECT_THROW((void)impact::scene::load("/nonexistent/scene.toml"), SceneError);
   EXPECT_THROW((void)impact::scene::load(std::filesystem::temp_directory_path()), SceneError);
+}
+
+// Random byte-level edits of the shipped scenes (flips, deletions,
+// insertions, truncations): every text is either a valid scene or refused
+// with a SceneError; nothing else escapes and nothing crashes (run under the
+// sanitize preset too, where a memory error or undefined behaviour stops it).
+TEST(SceneBadInput, RandomByteEditsAreAcceptedOrRefusedNeverCrash) {
+  std::mt19937 rng(20261215);
+  int accepted = 0, refused = 0;
+  for (const char* c : {"1400", "700"}) {
+    std::ifstream in(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c" + c + ".toml");
+    std::ostringstream os;
+    os << in.rdbuf();
+    const std::string base = os.str();
+    for (int k = 0; k < 2000; ++k) {
+      std::string t = base;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !t.empty(); ++e) {
+        const std::size_t at = rng() % t.size();
+        switch (rng() % 4) {
+          case 0: t[at] = static_cast<char>(rng() % 256); break;        // flip a byte
+          case 1: t.erase(at, 1 + rng() % 8); break;                    // delete a few
+          case 2: t.insert(at, 1, static_cast<char>(rng() % 256)); break;  // insert one
+          default: t.resize(at); break;                                 // truncate
+        }
+      }
+      try {
+        (void)impact::scene::parse(t, "mutated.toml");
+        ++accepted;
+      } catch (const SceneError& e) {
+        ++refused;
+        EXPECT_EQ(std::string(e.what()).rfind("mutated.toml", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "edit " << k << " of impact-c" << c << ": not a SceneError: " << e.what();
+      }
+    }
+  }
+  std::printf("random edits: %d accepted, %d refused with a message\n", accepted, refused);
+  EXPECT_EQ(accepted + refused, 4000);
+  EXPECT_GT(refused, 1000);
 }
