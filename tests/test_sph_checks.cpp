@@ -18,18 +18,14 @@
 #include "impact/sph/geometry.hpp"
 #include "impact/sph/run.hpp"
 #include "impact/sph/solver.hpp"
+#include "temp_dir.hpp"
 
 using namespace impact;
 using namespace impact::sph;
 
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("impact-checks-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+using impact::test::temp_dir;
 
 /// Runs the coarse paper scene with `set` and returns the run error's text,
 /// checking that the run file says the same and is marked incomplete.

@@ -22,18 +22,14 @@
 #include "impact/sph/observables.hpp"
 #include "impact/sph/run.hpp"
 #include "impact/sph/solver.hpp"
+#include "temp_dir.hpp"
 
 using namespace impact;
 using namespace impact::sph;
 
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("impact-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+using impact::test::temp_dir;
 
 scene::Scene paper_scene(const std::vector<std::string>& overrides) {
   return scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml", overrides);
