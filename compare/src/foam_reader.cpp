@@ -345,40 +345,24 @@ Record read_foam(const fs::path& case_dir) {
       tol);
   check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, interval, end);
 
-  // Per-step series, by header names (a parallel fieldMinMax has processor columns).
-  const auto minmax = series(
-      pp, schema::pressure_min_max.name, schema::pressure_min_max.file,
-      [](const Table& t) {
-        const Columns c = columns(t);
-        const std::size_t loc = column(t, c, "locationmax");
-        return std::vector<std::size_t>{0, column(t, c, "max"), loc, loc + 1};
-      },
-      tol);
-  const auto force = series(
-      pp, schema::wall_force.name, schema::wall_force.file,
-      [](const Table& t) {
-        const Columns c = columns(t);
-        return std::vector<std::size_t>{0, column(t, c, "pressure_x")};
-      },
-      tol);
-  const auto volume = series(
-      pp, schema::water_volume.name, schema::water_volume.file,
-      [](const Table& t) {
-        const Columns c = columns(t);
-        return std::vector<std::size_t>{0, column(t, c, "volIntegratealpha.water")};
-      },
-      tol);
-  const auto mass = series(
-      pp, schema::water_mass.name, schema::water_mass.file,
-      [](const Table& t) {
-        const Columns c = columns(t);
-        return std::vector<std::size_t>{0, column(t, c, "weightedVolIntegratealpha.water")};
-      },
-      tol);
-  check_covers(minmax, (pp / schema::pressure_min_max.name).string(), dt, dt, interval, end);
-  check_covers(mass, (pp / schema::water_mass.name).string(), dt, dt, interval, end);
-  check_covers(force, (pp / schema::wall_force.name).string(), dt, dt, interval, end);
-  check_covers(volume, (pp / schema::water_volume.name).string(), dt, dt, interval, end);
+  // Per-step series, by header names (a parallel fieldMinMax has processor
+  // columns), each checked to cover the run.
+  auto per_step = [&](const foam::schema::FunctionObject& fo, auto pick) {
+    auto rows = series(pp, fo.name, fo.file, pick, tol);
+    check_covers(rows, (pp / fo.name).string(), dt, dt, interval, end);
+    return rows;
+  };
+  auto one_column = [](const char* name) {
+    return [name](const Table& t) { return std::vector<std::size_t>{0, column(t, columns(t), name)}; };
+  };
+  const auto minmax = per_step(schema::pressure_min_max, [](const Table& t) {
+    const Columns c = columns(t);
+    const std::size_t loc = column(t, c, "locationmax");
+    return std::vector<std::size_t>{0, column(t, c, "max"), loc, loc + 1};
+  });
+  const auto force = per_step(schema::wall_force, one_column("pressure_x"));
+  const auto volume = per_step(schema::water_volume, one_column("volIntegratealpha.water"));
+  const auto mass = per_step(schema::water_mass, one_column("weightedVolIntegratealpha.water"));
   r.steps = static_cast<long>(minmax.size());
 
   r.probe.assign(r.heights.size(), {});

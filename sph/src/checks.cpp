@@ -13,6 +13,9 @@ namespace {
 bool inside(const scene::Scene::Box& b, Real x, Real y) {
   return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
 }
+bool finite_state(const Particles& P, std::size_t i) {
+  return std::isfinite(P.x[i] + P.y[i] + P.u[i] + P.v[i] + P.log_rho[i] + P.p[i]);
+}
 }  // namespace
 
 std::optional<Violation> check_state(const Particles& P, const scene::Checks& c, Real rho0, Real d0,
@@ -30,8 +33,7 @@ std::optional<Violation> check_state(const Particles& P, const scene::Checks& c,
       if (close && i < first) first = i;
       continue;
     }
-    const bool finite = std::isfinite(P.x[i] + P.y[i] + P.u[i] + P.v[i] + P.log_rho[i] + P.p[i]);
-    const bool ok = finite && !close && P.rho[i] >= lo && P.rho[i] <= hi &&
+    const bool ok = finite_state(P, static_cast<std::size_t>(i)) && !close && P.rho[i] >= lo && P.rho[i] <= hi &&
                     (!box || inside(*box, P.x[i], P.y[i]));
     if (!ok && i < first) first = i;
   }
@@ -39,7 +41,7 @@ std::optional<Violation> check_state(const Particles& P, const scene::Checks& c,
   const auto i = static_cast<std::size_t>(first);
   Violation v;
   v.index = i;
-  if (!std::isfinite(P.x[i] + P.y[i] + P.u[i] + P.v[i] + P.log_rho[i] + P.p[i])) {
+  if (!finite_state(P, i)) {
     v.what = "non-finite state (u " + number(P.u[i], 4) + ", v " + number(P.v[i], 4) + " m/s, rho " +
              number(P.rho[i], 6) + " kg/m3, p " + number(P.p[i], 4) + " Pa)";
   } else if (r2 && r2[i] < lim2) {
