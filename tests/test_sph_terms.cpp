@@ -202,3 +202,12 @@ TEST(Integrator, ExactForConstantAcceleration) {
   EXPECT_NEAR(P.u[0], 1. - 3. * t, 1e-12);
   EXPECT_NEAR(P.v[0], 2. + 0.5 * t, 1e-12);
 }
+
+// The scene's particle count (for the memory guard) is the set-up's own.
+TEST(Geometry, ParticleCountIsTheSetUps) {
+  for (const char* d0 : {"0.02", "0.01", "0.005"}) {
+    const auto s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml",
+                               {std::string("sph.d0=") + d0});
+    EXPECT_EQ(build_impact(s).size(), s.sph_particle_count()) << "d0 = " << d0;
+  }
+}

@@ -62,6 +62,14 @@ int Scene::boundary_layers() const noexcept {
   // fluid particle at d0/2 in front reaches 2h past it.
   return static_cast<int>(std::ceil(2. * sph.h_over_d0 - 1e-12));
 }
+std::size_t Scene::sph_particle_count() const noexcept {
+  const std::size_t nl = static_cast<std::size_t>(boundary_layers());
+  const std::size_t nx = static_cast<std::size_t>(fluid_nx());
+  const std::size_t wall = static_cast<std::size_t>(std::lround(geometry.height / sph.d0));
+  // Bed under the water and behind its back end, corner, wall up to the top.
+  return nx * static_cast<std::size_t>(fluid_ny()) + nl * (nx + nl) + nl * nl + nl * wall;
+}
+
 double Scene::sph_dt_estimate() const noexcept {
   return sph.cfl * h() / (fluid.c0 * (1. + sph.xi / 4.) + geometry.v0);
 }

@@ -46,8 +46,7 @@ Particles build_impact(const scene::Scene& s) {
   const auto hydro = [&s](Real y) { return s.hydrostatic(y); };
 
   Particles P;
-  P.reserve(static_cast<std::size_t>(s.fluid_nx()) * s.fluid_ny() +
-            static_cast<std::size_t>(nl) * (s.fluid_nx() + 2 * nl + static_cast<int>(top / d0) + 2));
+  P.reserve(s.sph_particle_count());
   add_fluid_block(P, 0., L, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
   // Bed under the water, extended behind the back end by the boundary thickness.
   add_boundary_block(P, Kind::bed, -t, L, -t, 0., d0, rho0, 0., 1., eos, hydro);

@@ -1,7 +1,6 @@
 /// \file run.cpp
 #include "impact/sph/run.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -65,7 +64,7 @@ class RunWriter {
     h5::write_attr(root, a::front, std::string(scene::to_string(s.sph.front)));
     h5::write_attr(root, a::n_fluid, static_cast<std::int64_t>(S.particles().count_fluid()));
     h5::write_attr(root, a::n_boundary, static_cast<std::int64_t>(S.particles().count_boundary()));
-    h5::write_attr(root, a::threads, static_cast<std::int64_t>(s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads()));
+    h5::write_attr(root, a::threads, static_cast<std::int64_t>(S.threads()));
     h5::write_attr(root, a::d0, s.sph.d0);
     h5::write_attr(root, a::h, s.h());
     h5::write_attr(root, a::c0, s.fluid.c0);
@@ -228,9 +227,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   if (!(t_end > 0.)) throw RunError("end time must be positive");
   // Particle arrays, the pair list (about 15 entries each), cell list,
   // integrator and rates: about 450 bytes per particle.
-  const double n_est = static_cast<double>(s.fluid_nx()) * s.fluid_ny() +
-                       s.boundary_layers() * (s.fluid_nx() + s.geometry.height / s.sph.d0 + 2. * s.boundary_layers());
-  scene::require_memory(s, "SPH particles", n_est, 450.);
+  scene::require_memory(s, "SPH particles", static_cast<double>(s.sph_particle_count()), 450.);
   Solver S(s, build_impact(s));
   RunWriter out(s, S, opt.out_dir);
 

@@ -3,6 +3,7 @@
 ///        a validated, immutable `Scene` value that every room of the suite uses.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -154,6 +155,8 @@ struct Scene {
   [[nodiscard]] int fluid_ny() const noexcept;
   /// Boundary layers needed to fill the kernel support 2h.
   [[nodiscard]] int boundary_layers() const noexcept;
+  /// Particles of the impact set-up, fluid and boundary (bed, corner, wall up to height).
+  [[nodiscard]] std::size_t sph_particle_count() const noexcept;
   /// The SPH domain box a fluid particle must stay in: -L <= x <= L + t and
   /// -t <= y <= 2 height, t the boundary thickness (boundary_layers() d0).
   struct Box {

@@ -59,6 +59,8 @@ class Solver {
   [[nodiscard]] const Tait& eos() const noexcept { return eos_; }
   /// Gravity along -y as the scene has it (0 when [physics] gravity is off).
   [[nodiscard]] Real gravity() const noexcept { return g_; }
+  /// OpenMP threads the solver runs on.
+  [[nodiscard]] int threads() const noexcept { return threads_; }
   /// Particle pairs visited so far (each pair once per rate evaluation).
   [[nodiscard]] std::uint64_t pair_count() const noexcept { return pairs_; }
   /// Fluid particles removed so far for leaving the domain box ([checks] escape = "remove").
