@@ -198,4 +198,9 @@ TEST(Scene, ChecksTableIsValidated) {
   EXPECT_NE(error_of(kMinimal + "[checks]\npair_min = -1\n").find("[checks] pair_min = -1: out of range"),
             std::string::npos);
   EXPECT_NE(error_of(kMinimal + "[checks]\nfoo = 1\n").find("[checks] foo: unknown key"), std::string::npos);
+  const auto foam = impact::scene::parse(kMinimal + "[checks]\ncourant_max = 0.5\npressure_max = 2.5\n", "ok.toml");
+  EXPECT_EQ(foam.checks.courant_max, 0.5);
+  EXPECT_EQ(foam.checks.pressure_max, 2.5);
+  EXPECT_NE(error_of(kMinimal + "[checks]\ncourant_max = 0\n").find("[checks] courant_max = 0: out of range"),
+            std::string::npos);
 }

@@ -88,6 +88,8 @@ std::vector<Bad> table() {
       {"ramp too long", edit("wall_ramp_cells = 0", "wall_ramp_cells = 50"), "[foam] wall_ramp_cells = 50: out of range"},
       {"reserved key that selects nothing", edit("inflow            = false", "inflow = true"), "[physics] inflow = true: not available"},
       {"bad escape", p + "\n[checks]\nescape = \"ignore\"\n", "[checks] escape"},
+      {"negative Courant limit", p + "\n[checks]\ncourant_max = -1\n", "[checks] courant_max = -1: out of range"},
+      {"pressure limit nan", p + "\n[checks]\npressure_max = nan\n", "[checks] pressure_max = nan: out of range"},
   };
 }
 

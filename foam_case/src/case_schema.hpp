@@ -19,6 +19,8 @@ inline constexpr const char* probeEvery = "probeEvery";  ///< time steps between
 inline constexpr const char* cell = "cell";              ///< square cell size [m]
 inline constexpr const char* snapshotTimes = "snapshotTimes";          ///< list [s]
 inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dictionary of snapshot<k>
+inline constexpr const char* checkCourantMax = "checkCourantMax";    ///< the log check's Courant limit
+inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's absolute pressure limit [Pa]
 }  // namespace key
 
 /// A function object of system/sampling and the file it writes in

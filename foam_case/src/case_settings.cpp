@@ -115,6 +115,10 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   o << schema::key::snapshotTimes << "       (";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) o << (i ? " " : "") << num(c.snapshots[i]);
   o << ");  // run.snapshot_times within the run [s]\n";
+  o << "\n// Run checks (foam_case/check-log reads them; the solver does not)\n";
+  put(schema::key::checkCourantMax, num(s.checks.courant_max), "[checks] courant_max");
+  put(schema::key::checkPressureMax, num(kAmbient + s.checks.pressure_max * s.p_J()),
+      "pAmb + [checks] pressure_max pJ [Pa]");
   o << "\n// Wall probes: the first is the bed probe\n";
   put("probeInterval", num(s.probes.interval), "scene's sampling interval [s]");
   put(schema::key::probeEvery, std::to_string(c.probe_every), "time steps between probe samples");

@@ -239,6 +239,8 @@ void validate(const Scene& s) {
   check_range(w("checks", "density_max"), s.checks.density_max, 1., 100.);
   check_range(w("checks", "dt_min"), s.checks.dt_min, 0., 1., false);
   check_range(w("checks", "pair_min"), s.checks.pair_min, 0., 1., false);
+  check_range(w("checks", "courant_max"), s.checks.courant_max, 0., 100.);
+  check_range(w("checks", "pressure_max"), s.checks.pressure_max, 0., 1e3);
   check_range(w("foam", "cell"), s.foam.cell, 0., s.geometry.h0 / 2.);
   check_range(w("foam", "dt"), s.foam.dt, 0., s.run.end_time, false);
   if (s.foam.wall_ramp_cells < 0 || s.foam.wall_ramp_cells > 20) {
@@ -357,6 +359,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("dt_min", s.checks.dt_min);
     r.get("pair_min", s.checks.pair_min);
     r.choice("escape", s.checks.escape, {Escape::stop, Escape::remove});
+    r.get("courant_max", s.checks.courant_max);
+    r.get("pressure_max", s.checks.pressure_max);
     r.reject_unknown();
   }
   {

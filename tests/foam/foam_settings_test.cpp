@@ -115,6 +115,9 @@ TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
   const auto snaps = list(e, "snapshotTimes");
   ASSERT_EQ(snaps.size(), s.run.snapshot_times.size());
   for (std::size_t i = 0; i < snaps.size(); ++i) expect_rel(snaps[i], s.run.snapshot_times[i]);
+  // Run checks: the Courant limit as given, the pressure limit absolute.
+  expect_rel(number(e, "checkCourantMax"), s.checks.courant_max);
+  expect_rel(number(e, "checkPressureMax"), pAmb + s.checks.pressure_max * s.p_J());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("impact-c1400.toml", "impact-c700.toml"));

@@ -1,7 +1,8 @@
 #!/bin/bash
 # A failure stops Allrun with a non-zero exit naming the failing log, and no
 # COMPLETE marker: (1) a scene override the scene library refuses, (2) a
-# corrupted dictionary in a copy of the template.
+# corrupted dictionary in a copy of the template, (3) an unknown scheme the
+# solver stops on (the run checks name the FATAL line of its log).
 set -u
 root=$1 here=$2
 tmp=$(mktemp -d)
@@ -27,4 +28,7 @@ cp -r "$root/foam_case" "$tmp/template2"
 sed -i 's/div(rhoPhi,U) .*/div(rhoPhi,U)   Gauss noSuchScheme;/' "$tmp/template2/system/fvSchemes"
 expect_failure broken-scheme log.compressibleInterFoam \
     "$tmp/template2/Allrun" "$here/coarse.toml" --out "$tmp/broken-scheme" --end 1e-4
+# ... and the run checks name the error's line in the log
+grep -Eq 'log\.compressibleInterFoam:[0-9]+: ST [0-9.e+-]+ s: the solver stopped with an error: --> FOAM FATAL' \
+    "$tmp/broken-scheme.out" || { echo "broken-scheme: the FATAL error's log line is not named"; fail=1; }
 exit $fail

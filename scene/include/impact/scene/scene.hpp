@@ -102,13 +102,16 @@ enum class Escape {
 
 [[nodiscard]] const char* to_string(Escape e) noexcept;
 
-/// [checks]: when an SPH run stops as failed (checked every step).
+/// [checks]: when a run stops as failed. The SPH run checks every step; the
+/// OpenFOAM case's log is checked while it runs and again at its end.
 struct Checks {
   double density_min = 0.8;   ///< fluid density below this many rho0 stops the run
   double density_max = 1.25;  ///< fluid density above this many rho0 stops the run
   double dt_min = 1e-3;       ///< a step below this fraction of the initial estimate stops the run
   double pair_min = 0.05;     ///< two fluid particles closer than this many d0 stop the run (clumping)
   Escape escape = Escape::stop;  ///< a fluid particle outside the domain box
+  double courant_max = 1.0;   ///< OpenFOAM: a Courant number above this stops the run
+  double pressure_max = 4.0;  ///< OpenFOAM: a pressure above this many p_J (gauge) stops the run
 };
 
 /// [foam]: the Eulerian case.
