@@ -44,7 +44,7 @@ set_tests_properties(sph_cli_bad_input PROPERTIES LABELS unit)
 
 # The compare command on bad input.
 add_test(NAME compare_cli_bad_input
-  COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare> -DSRC=${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare> -DSPH=$<TARGET_FILE:sph> -DSRC=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compare_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli.cmake)
 set_tests_properties(compare_cli_bad_input PROPERTIES LABELS unit)
 add_subdirectory(foam)

@@ -29,6 +29,12 @@ expect_exit("zero end" ${EXIT_USAGE} "--end 0: expected a positive time"
   ${SPH} run ${scene} --out ${WORK}/out --end 0)
 expect_exit("end not a number" ${EXIT_USAGE} "--end 1ms: expected a positive time"
   ${SPH} run ${scene} --out ${WORK}/out --end 1ms)
+expect_exit("infinite end" ${EXIT_USAGE} "--end inf: expected a positive time in seconds, at most 1e3"
+  ${SPH} run ${scene} --out ${WORK}/out --end inf)
+expect_exit("end beyond the scene limit" ${EXIT_USAGE} "--end 1e400: expected a positive time"
+  ${SPH} run ${scene} --out ${WORK}/out --end 1e400)
+expect_exit("hexadecimal end" ${EXIT_USAGE} "--end 0x10: expected a positive time"
+  ${SPH} run ${scene} --out ${WORK}/out --end 0x10)
 expect_exit("malformed override" ${EXIT_USAGE} "override 'sph.d0': expected table.key=value"
   ${SPH} run ${scene} --out ${WORK}/out --set sph.d0)
 expect_exit("override value not TOML" ${EXIT_USAGE} "override 'sph.boundary=mirror': value is not TOML"
@@ -47,6 +53,16 @@ expect_exit("bad override" ${EXIT_BAD_SCENE} "\\[sph\\] boundary"
   ${SPH} run ${scene} --out ${WORK}/out --set "sph.boundary=\"mirror\"")
 expect_exit("unknown key" ${EXIT_BAD_SCENE} "\\[sph\\] nope: unknown key"
   ${SPH} run ${scene} --out ${WORK}/out --set sph.nope=1)
+expect_refused("override, unknown table" ${EXIT_BAD_SCENE}
+  "sph: scene error: .*impact-c1400.toml \\(with --set overrides\\): \\[nope\\]: unknown table \\(allowed: .*sph.*\\)"
+  ${SPH} run ${scene} --out ${WORK}/out --set nope.d0=0.05)
+expect_refused("threads out of range" ${EXIT_BAD_SCENE}
+  "\\[sph\\] threads = -1: out of range, allowed \\[0, 1024\\]"
+  ${SPH} run ${scene} --out ${WORK}/out --set sph.threads=-1)
+expect_refused("threads not an integer" ${EXIT_BAD_SCENE} "\\[sph\\] threads: must be an integer"
+  ${SPH} run ${scene} --out ${WORK}/out --set sph.threads=2.5)
+expect_refused("override value nan" ${EXIT_BAD_SCENE} "\\[sph\\] d0 = nan: out of range, allowed \\(0, "
+  ${SPH} run ${scene} --out ${WORK}/out --set sph.d0=nan)
 
 # A scene too large for the machine is refused before anything is built.
 expect_exit("memory guard" ${EXIT_BAD_SCENE} "SPH particles need about .* GB, more than 80 % of the"
@@ -62,6 +78,21 @@ endif()
 file(WRITE ${WORK}/a-file "")
 expect_exit("run failure" ${EXIT_FAILED} "sph: error: .*a-file"
   ${SPH} run ${scene} --out ${WORK}/a-file/out --set sph.d0=0.05 --end 1e-5 --quiet)
+# The same when --out is that regular file, and when the run file's name is
+# taken by a folder; the file and the folder are left as they were.
+expect_refused("out is a file" ${EXIT_FAILED} "sph: error: .*cannot create directories.*a-file"
+  ${SPH} run ${scene} --out ${WORK}/a-file --set sph.d0=0.05 --end 1e-5 --quiet)
+file(SIZE ${WORK}/a-file size)
+if(IS_DIRECTORY ${WORK}/a-file OR NOT size EQUAL 0)
+  message(FATAL_ERROR "out is a file: the run changed ${WORK}/a-file")
+endif()
+file(MAKE_DIRECTORY ${WORK}/taken/tiny.h5)
+expect_refused("run file name taken" ${EXIT_FAILED} "sph: error: .*cannot create .*taken/tiny.h5"
+  ${SPH} run ${scene} --out ${WORK}/taken --name tiny --set sph.d0=0.05 --end 1e-5 --quiet)
+file(GLOB left ${WORK}/taken/tiny.h5/*)
+if(NOT IS_DIRECTORY ${WORK}/taken/tiny.h5 OR left)
+  message(FATAL_ERROR "run file name taken: the run changed ${WORK}/taken/tiny.h5")
+endif()
 
 # A good run of two steps: 0, the summary on stdout.
 execute_process(COMMAND ${SPH} run ${scene} --out ${WORK}/ok --name tiny --set sph.d0=0.05 --end 1e-5 --quiet

@@ -5,9 +5,14 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <tuple>
+#include <utility>
 #include <toml++/toml.h>
 
 #include "impact/compare/record.hpp"
+#include "impact/scene/format.hpp"
 
 namespace impact::compare {
 
@@ -65,9 +70,115 @@ Csv read_csv(const fs::path& file) {
 
 namespace {
 
+/// Every tolerance is a fraction of p_J (an error or a difference relative to
+/// it): above 0, since only an exact match meets 0, and at most 1, since a
+/// run with no pressure at all sits 1 from p_J.
+constexpr const char* kRange = "allowed (0, 1], a fraction of p_J";
+
+/// A TOML value as the file writes it, for messages.
+std::string shown(const toml::node& n) {
+  if (n.is_table()) return "a table";
+  if (n.is_array()) return "an array";
+  if (const auto* v = n.as_floating_point()) return number(v->get());
+  if (const auto* v = n.as_string()) return "\"" + v->get() + "\"";
+  std::ostringstream os;
+  n.visit([&](const auto& v) { os << v; });
+  return os.str();
+}
+
+/// The tolerance at `where` ("FILE: [table] key"): a number in (0, 1].
 double limit(const toml::node& n, const std::string& where) {
-  if (auto v = n.value<double>(); v && *v >= 0.) return *v;
-  throw ReadError(where + ": expected a non-negative number");
+  const auto v = n.value<double>();
+  if (!v || !(n.is_floating_point() || n.is_integer()))
+    throw ReadError(where + " = " + shown(n) + ": must be a number, " + kRange);
+  if (!(*v > 0. && *v <= 1.)) throw ReadError(where + " = " + shown(n) + ": out of range, " + kRange);
+  return *v;
+}
+
+/// The tolerance file, read and checked in full before any table is.
+struct Tolerances {
+  std::vector<double> sts;                                 ///< [very_short] st (empty: every ST)
+  std::vector<std::pair<std::string, double>> very_short;  ///< [very_short] sph, foam, sph-foam
+  struct Pair {
+    std::string window, pair;
+    std::optional<double> rms, peak;
+  };
+  std::vector<Pair> wall_agreement;  ///< [wall_agreement.<window>] <pair> = { rms, peak }
+};
+
+Tolerances read_tolerances(const fs::path& file) {
+  const std::string tf = file.string();
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw ReadError(tf + ": a folder, not a tolerance file");
+  if (!fs::exists(file, ec)) throw ReadError(tf + ": cannot open (no such file)");
+  toml::table tol;
+  try {
+    tol = toml::parse_file(tf);
+  } catch (const toml::parse_error& e) {
+    throw ReadError(tf + ":" + std::to_string(e.source().begin.line) + ":" +
+                    std::to_string(e.source().begin.column) + ": TOML syntax error: " + std::string(e.description()));
+  }
+  for (auto&& [k, v] : tol) {
+    const std::string key(k.str());
+    if (key != "very_short" && key != "wall_agreement")
+      throw ReadError(tf + ": unknown table [" + key + "] (known: very_short, wall_agreement)");
+    if (!v.is_table()) throw ReadError(tf + ": " + key + " = " + shown(v) + ": must be a table [" + key + "]");
+  }
+  if (tol.empty())
+    throw ReadError(tf + ": no tolerances (expected [very_short] sph, foam, sph-foam and/or "
+                         "[wall_agreement.<window>] <pair> = { rms, peak })");
+
+  Tolerances t;
+  if (const toml::table* vs = tol["very_short"].as_table()) {
+    const std::string w = tf + ": [very_short] ";
+    for (auto&& [key, node] : *vs) {
+      const std::string k(key.str());
+      if (k == "st") {
+        const toml::array* a = node.as_array();
+        if (!a) throw ReadError(w + "st = " + shown(node) + ": must be an array of times [s]");
+        for (const auto& e : *a) {
+          const auto v = e.value<double>();
+          if (!v || !(e.is_floating_point() || e.is_integer()) || !(*v > 0.) || !std::isfinite(*v))
+            throw ReadError(w + "st: " + shown(e) + ": must be a positive time [s]");
+          t.sts.push_back(*v);
+        }
+      } else if (k == "sph" || k == "foam" || k == "sph-foam") {
+        t.very_short.emplace_back(k, limit(node, w + k));
+      } else {
+        throw ReadError(w + k + ": unknown key (allowed: sph, foam, sph-foam, st)");
+      }
+    }
+    if (t.very_short.empty())
+      throw ReadError(tf + ": [very_short]: no tolerance (expected sph, foam and/or sph-foam)");
+  }
+  if (const toml::table* wa = tol["wall_agreement"].as_table()) {
+    if (wa->empty())
+      throw ReadError(tf + ": [wall_agreement]: no tolerance (expected [wall_agreement.<window>] <pair> = { rms, peak })");
+    for (auto&& [wkey, wnode] : *wa) {
+      const std::string win(wkey.str());
+      const toml::table* pairs = wnode.as_table();
+      if (!pairs)
+        throw ReadError(tf + ": [wall_agreement] " + win + " = " + shown(wnode) +
+                        ": must be a table of pairs, [wall_agreement." + win + "] <pair> = { rms, peak }");
+      const std::string w = tf + ": [wall_agreement." + win + "] ";
+      if (pairs->empty()) throw ReadError(tf + ": [wall_agreement." + win + "]: no tolerance (expected <pair> = { rms, peak })");
+      for (auto&& [pkey, pnode] : *pairs) {
+        const std::string p(pkey.str());
+        const toml::table* lims = pnode.as_table();
+        if (!lims) throw ReadError(w + p + " = " + shown(pnode) + ": must be { rms = ..., peak = ... }");
+        Tolerances::Pair tp{win, p, {}, {}};
+        for (auto&& [q, qnode] : *lims) {
+          const std::string qs(q.str());
+          if (qs == "rms") tp.rms = limit(qnode, w + p + ".rms");
+          else if (qs == "peak") tp.peak = limit(qnode, w + p + ".peak");
+          else throw ReadError(w + p + "." + qs + ": unknown key (allowed: rms, peak)");
+        }
+        if (!tp.rms && !tp.peak) throw ReadError(w + p + ": no tolerance (expected rms and/or peak)");
+        t.wall_agreement.push_back(std::move(tp));
+      }
+    }
+  }
+  return t;
 }
 
 std::string fmt_row(const fs::path& dir, const std::string& table, const std::string& desc) {
@@ -77,39 +188,18 @@ std::string fmt_row(const fs::path& dir, const std::string& table, const std::st
 }  // namespace
 
 std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs::path>& dirs) {
-  toml::table tol;
-  try {
-    tol = toml::parse_file(tolerances.string());
-  } catch (const toml::parse_error& e) {
-    throw ReadError(tolerances.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                    std::string(e.description()));
-  }
-  const std::string tf = tolerances.string();
-  for (auto&& [k, v] : tol)
-    if (k != "very_short" && k != "wall_agreement")
-      throw ReadError(tf + ": unknown table [" + std::string(k.str()) + "] (known: very_short, wall_agreement)");
+  const Tolerances tol = read_tolerances(tolerances);
   std::vector<CheckResult> out;
   auto record = [&](std::string what, double value, double lim) {
     out.push_back({std::move(what), value, lim, std::isfinite(value) && value <= lim});
   };
 
   for (const fs::path& dir : dirs) {
-    if (const toml::table* vs = tol["very_short"].as_table()) {
+    if (!tol.very_short.empty()) {
       const Csv c = read_csv(dir / "very_short.csv");
-      // Optional selection of the STs to check: st = [3e-4, 5e-4]
-      std::vector<double> sts;
-      if (const toml::node* sn = vs->get("st")) {
-        const toml::array* a = sn->as_array();
-        if (!a) throw ReadError(tf + ": very_short.st must be an array of times");
-        for (const auto& e : *a) {
-          const auto v = e.value<double>();
-          if (!v) throw ReadError(tf + ": very_short.st must hold numbers");
-          sts.push_back(*v);
-        }
-      }
       auto selected = [&](double st) {
-        if (sts.empty()) return true;
-        for (double t : sts)
+        if (tol.sts.empty()) return true;
+        for (double t : tol.sts)
           if (std::abs(t - st) <= 1e-9 * t) return true;
         return false;
       };
@@ -118,10 +208,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
       for (const auto& r : c.rows)
         if (selected(c.number(r, "st")))
           peak[{r[c.col("solver")], c.number(r, "c0"), c.number(r, "st")}] = {c.number(r, "peak_pa"), c.number(r, "pj_pa")};
-      for (auto&& [key, node] : *vs) {
-        const std::string k(key.str());
-        if (k == "st") continue;
-        const double lim = limit(node, tf + ": very_short." + k);
+      for (const auto& [k, lim] : tol.very_short) {
         int n = 0;
         if (k == "sph-foam") {
           for (const auto& [id, sp] : peak) {
@@ -134,7 +221,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
             record(fmt_row(dir, "very_short.csv", d), std::abs(sp.first - fo->second.first) / sp.second, lim);
             ++n;
           }
-        } else if (k == "sph" || k == "foam") {
+        } else {  // sph, foam
           for (const auto& r : c.rows) {
             if (r[c.col("solver")] != k || !selected(c.number(r, "st"))) continue;
             char d[96];
@@ -142,41 +229,29 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
             record(fmt_row(dir, "very_short.csv", d), std::abs(c.number(r, "rel_err")), lim);
             ++n;
           }
-        } else {
-          throw ReadError(tf + ": unknown key very_short." + k + " (known: sph, foam, sph-foam)");
         }
         if (n == 0) record(fmt_row(dir, "very_short.csv", "no rows for " + k), std::nan(""), lim);
       }
     }
-    if (const toml::table* wa = tol["wall_agreement"].as_table()) {
+    if (!tol.wall_agreement.empty()) {
       const Csv c = read_csv(dir / "wall_agreement.csv");
-      for (auto&& [wkey, wnode] : *wa) {
-        const std::string w(wkey.str());
-        const toml::table* pairs = wnode.as_table();
-        if (!pairs) throw ReadError(tf + ": wall_agreement." + w + " must be a table of pairs");
-        for (auto&& [pkey, pnode] : *pairs) {
-          const std::string p(pkey.str());
-          const toml::table* lims = pnode.as_table();
-          if (!lims) throw ReadError(tf + ": wall_agreement." + w + "." + p + " must be { rms = ..., peak = ... }");
-          int n = 0;
-          for (const auto& r : c.rows) {
-            if (r[c.col("pair")] != p || r[c.col("window")] != w) continue;
-            ++n;
-            for (const char* q : {"rms", "peak"}) {
-              const toml::node* ln = lims->get(q);
-              if (!ln) continue;
-              const double lim = limit(*ln, tf + ": wall_agreement." + w + "." + p + "." + q);
-              char d[128];
-              std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J",
-                            c.number(r, "c0"), p.c_str(), w.c_str(), q);
-              record(fmt_row(dir, "wall_agreement.csv", d), c.number(r, std::string(q) + "_rel"), lim);
-            }
+      for (const auto& tp : tol.wall_agreement) {
+        const std::string& w = tp.window;
+        const std::string& p = tp.pair;
+        int n = 0;
+        for (const auto& r : c.rows) {
+          if (r[c.col("pair")] != p || r[c.col("window")] != w) continue;
+          ++n;
+          for (const char* q : {"rms", "peak"}) {
+            const std::optional<double>& lim = std::string(q) == "rms" ? tp.rms : tp.peak;
+            if (!lim) continue;
+            char d[128];
+            std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J",
+                          c.number(r, "c0"), p.c_str(), w.c_str(), q);
+            record(fmt_row(dir, "wall_agreement.csv", d), c.number(r, std::string(q) + "_rel"), *lim);
           }
-          if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);
-          for (auto&& [q, _] : *lims)
-            if (q != "rms" && q != "peak")
-              throw ReadError(tf + ": wall_agreement." + w + "." + p + ": unknown key " + std::string(q.str()));
         }
+        if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);
       }
     }
   }

@@ -28,11 +28,13 @@ int usage_error(const CLI::App& app, const std::string& message) {
   return impact::kExitUsage;
 }
 
-/// The --end value as a positive time, or nothing.
+/// The --end value as a positive, finite time in decimal notation up to the
+/// scene's limit of [run] end_time (1e3 s), or nothing.
 std::optional<double> positive_time(const std::string& v) {
+  if (v.find_first_not_of("0123456789.eE+-") != std::string::npos) return std::nullopt;
   char* e = nullptr;
   const double t = std::strtod(v.c_str(), &e);
-  if (e == v.c_str() || *e || !(t > 0.)) return std::nullopt;
+  if (e == v.c_str() || *e || !(t > 0.) || !(t <= 1e3)) return std::nullopt;
   return t;
 }
 
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
   }
   if (end_opt->count() > 0) {
     opt.end_time = positive_time(end);
-    if (!opt.end_time) return usage_error(app, "--end " + end + ": expected a positive time in seconds");
+    if (!opt.end_time) return usage_error(app, "--end " + end + ": expected a positive time in seconds, at most 1e3");
   }
   for (const std::string& o : overrides) {
     try {
