@@ -41,6 +41,9 @@ int report(const Options& o) {
   std::optional<compare::Record> rs, rf;
   if (!o.sph.empty()) rs = compare::read_sph(o.sph);
   if (!o.foam.empty()) rf = compare::read_foam(o.foam);
+  for (const auto* r : {&rs, &rf})
+    if (*r)
+      for (const auto& w : (*r)->warnings) std::fprintf(stderr, "compare: warning: %s\n", w.c_str());
   const compare::Inputs in = compare::make_inputs(std::move(s), o.scene, std::move(rs), std::move(rf));
   const compare::Tables t = compare::make_tables(in);
   compare::write_tables(in, t, o.out);

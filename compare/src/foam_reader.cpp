@@ -344,6 +344,26 @@ Record read_foam(const fs::path& case_dir) {
       },
       tol);
   check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, interval, end);
+  // A restart: the series are joined, but compressibleInterFoam keeps state
+  // that the time folders do not hold (the alpha source dgdt and the old-time
+  // copies of rho, alpha.air, the phase densities and K, made afresh on
+  // reading), so a restarted run departs from the straight one.
+  std::vector<double> starts;
+  for (const auto& d : fs::directory_iterator(pp / schema::wall_probes.name))
+    if (const auto t = number(d.path().filename().string()); d.is_directory() && t) starts.push_back(*t);
+  std::sort(starts.begin(), starts.end());
+  if (starts.size() > 1) {
+    std::string at;
+    for (std::size_t k = 1; k < starts.size(); ++k) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%s%g", k > 1 ? ", " : "", starts[k]);
+      at += b;
+    }
+    r.warnings.push_back(case_dir.string() + ": a restarted run (restarts at t = " + at +
+                         " s): a compressibleInterFoam restart does not reproduce the straight run "
+                         "(1.1e-3 p_J at the first step after it, 2.5e-2 p_J 1e-4 s later on the coarse "
+                         "case); run from t = 0 for reference results");
+  }
 
   // Per-step series, by header names (a parallel fieldMinMax has processor
   // columns), each checked to cover the run.

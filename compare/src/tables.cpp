@@ -246,6 +246,8 @@ std::string markdown(const Inputs& in, const Tables& T) {
   for (const Record* r : in.runs())
     o << "- " << long_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s)
       << " s, " << r->steps << " steps; `" << r->source << "`\n";
+  for (const Record* r : in.runs())
+    for (const auto& w : r->warnings) o << "- **warning**: " << w << "\n";
   if (in.runs().empty()) o << "- no solver run given: references only\n";
   for (const Record* r : in.runs()) {
     if (r->e_kinetic.size() == r->t.size() && r->t.size() > 1) {

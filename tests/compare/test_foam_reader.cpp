@@ -205,7 +205,13 @@ TEST(FoamReader, SnapshotsOfTheMidPlane) {
 // after T they differ by what OpenFOAM's restart changes (measured with
 // writePrecision 17 too: the same difference, so not the fields' rounding
 // but solver state that the time folder does not hold): 1.1e-3 p_J at the
-// first step after T, growing to 2.5e-2 p_J at 2e-4 s.
+// first step after T, growing to 2.5e-2 p_J at 2e-4 s. The missing state is
+// the solver's alpha source dgdt (neither written nor read: set afresh to
+// alpha div(phi) on reading, which removes dt dgdt = 6e-4 of water fraction
+// from compressed cells in the first step) and the old-time copies of rho,
+// alpha.air, the phase densities and K (made only after the first step has
+// changed them); a solver that writes them cannot be built from Debian's
+// packages. So the reader warns when it joins a restart.
 TEST(FoamReader, RestartedRunJoinsItsFolders) {
   SKIP_WITHOUT_FOAM();
   const Record& a = run("serial");
@@ -215,6 +221,9 @@ TEST(FoamReader, RestartedRunJoinsItsFolders) {
   EXPECT_EQ(b.heights, a.heights);
   EXPECT_EQ(b.snapshots.size(), a.snapshots.size());
   for (std::size_t i = 0; i < a.t.size(); ++i) EXPECT_NEAR(b.t[i], a.t[i], 1e-12);
+  EXPECT_TRUE(a.warnings.empty());
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_NE(b.warnings[0].find("a restarted run (restarts at t = "), std::string::npos) << b.warnings[0];
   // T: the start-time folder after 0/, holding both continuations' files
   std::string Tname;
   for (const auto& d :

@@ -43,6 +43,7 @@ struct Record {
   double ct_s = 0.;                         ///< computing time of the whole run [s]
   long steps = 0;
   std::string settings;                     ///< solver settings in words
+  std::vector<std::string> warnings;        ///< what a reader of the results should know (e.g. a joined restart)
 };
 
 /// \brief Read an SPH run file; refuses a missing, unreadable or incomplete one.
