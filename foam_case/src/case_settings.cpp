@@ -48,7 +48,9 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   c.n_steps = std::max(1L, std::lround(end / c.dt));
   c.end_time = static_cast<double>(c.n_steps) * c.dt;
   c.water_R = s.fluid.c0 * s.fluid.c0 / kTemperature;
-  c.water_rho0 = s.fluid.rho0 - kAmbient / (s.fluid.c0 * s.fluid.c0);
+  c.p_amb = s.fluid.p_atm;
+  c.p_min = s.physics.pressure_floor ? s.fluid.p_vapour : kPMin;
+  c.water_rho0 = s.fluid.rho0 - c.p_amb / (s.fluid.c0 * s.fluid.c0);
   c.probe_every = std::max(1L, static_cast<long>(std::floor(s.probes.interval / c.dt + 1e-9)));
   for (double t : s.run.snapshot_times) {
     const long k = std::lround(t / c.dt);
@@ -87,9 +89,11 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   put("g", num(s.physics.gravity ? f.g : 0.), "gravity along -y [m/s2] (0 when [physics] gravity = false)");
   put("pJ", num(s.p_J()), "Joukowsky pressure rho0 c0 v0 [Pa]");
   o << "\n// Ambient state and derived water properties\n";
-  put(schema::key::pAmb, num(kAmbient), "ambient pressure; gauge = p - pAmb [Pa]");
+  put(schema::key::pAmb, num(c.p_amb), "ambient pressure [fluid] p_atm; gauge = p - pAmb [Pa]");
   put("TAmb", num(kTemperature), "temperature of both phases [K]");
-  put("pMin", num(kPMin), "lowest absolute pressure the solver allows [Pa]");
+  put("pMin", num(c.p_min),
+      s.physics.pressure_floor ? "lowest absolute pressure: [fluid] p_vapour ([physics] pressure_floor) [Pa]"
+                               : "lowest absolute pressure the solver allows (no [physics] pressure_floor) [Pa]");
   put("waterR", num(c.water_R), "perfectFluid R = c0^2/TAmb, psi = 1/(R T) = 1/c0^2");
   put("waterRho0", num(c.water_rho0), "perfectFluid rho0 = rho0 - pAmb/c0^2, so rho(pAmb) = rho0");
   put("waterMu", num(f.rho0 * f.nu), "dynamic viscosity rho0 nu [Pa s]");
@@ -117,7 +121,7 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   o << ");  // run.snapshot_times within the run [s]\n";
   o << "\n// Run checks (foam_case/check-log reads them; the solver does not)\n";
   put(schema::key::checkCourantMax, num(s.checks.courant_max), "[checks] courant_max");
-  put(schema::key::checkPressureMax, num(kAmbient + s.checks.pressure_max * s.p_J()),
+  put(schema::key::checkPressureMax, num(c.p_amb + s.checks.pressure_max * s.p_J()),
       "pAmb + [checks] pressure_max pJ [Pa]");
   o << "\n// Wall probes: the first is the bed probe\n";
   put("probeInterval", num(s.probes.interval), "scene's sampling interval [s]");

@@ -17,11 +17,11 @@ struct SettingsOptions {
   double dt = 0.;        ///< fixed time step [s]; 0 = Scene::foam_dt()
 };
 
-/// Ambient (atmospheric) pressure of the case [Pa]; gauge p = p - kAmbient.
-inline constexpr double kAmbient = 1e5;
 /// Reference temperature of both phases [K].
 inline constexpr double kTemperature = 300.;
-/// Lowest absolute pressure the solver allows (pMin) [Pa].
+/// Lowest absolute pressure the solver allows (pMin) without [physics]
+/// pressure_floor [Pa]: the gas law needs p > 0; with the floor, pMin is
+/// [fluid] p_vapour.
 inline constexpr double kPMin = 1e3;
 
 /// \brief Numbers derived from a scene for the case; checked on construction.
@@ -34,7 +34,9 @@ struct CaseNumbers {
   long n_steps = 0;        ///< time steps to the end
   double end_time = 0.;    ///< n_steps * dt [s]
   double water_R = 0.;     ///< perfectFluid R = c0^2 / T [J/kg/K]
-  double water_rho0 = 0.;  ///< perfectFluid rho0, so that rho(kAmbient) = scene rho0 [kg/m3]
+  double p_amb = 0.;       ///< ambient pressure [fluid] p_atm [Pa]
+  double p_min = 0.;       ///< lowest absolute pressure (pMin) [Pa]
+  double water_rho0 = 0.;  ///< perfectFluid rho0, so that rho(p_atm) = scene rho0 [kg/m3]
   long probe_every = 1;    ///< probes write every this many steps
   std::vector<double> snapshots;   ///< snapshot times that fall within the run [s]
   std::vector<long> snapshot_steps;  ///< the time step nearest each snapshot

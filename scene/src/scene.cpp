@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -51,6 +52,10 @@ double Scene::hydrostatic(double y) const noexcept {
 double Scene::froude() const noexcept {
   return geometry.v0 / std::sqrt(fluid.g * geometry.h0);
 }
+double Scene::pressure_floor() const noexcept {
+  return physics.pressure_floor ? fluid.p_vapour - fluid.p_atm : -std::numeric_limits<double>::infinity();
+}
+
 int Scene::fluid_nx() const noexcept {
   return static_cast<int>(std::lround(geometry.L / sph.d0));
 }
@@ -202,6 +207,8 @@ void validate(const Scene& s) {
   check_range(w("fluid", "g"), s.fluid.g, 0., 100., false);
   check_range(w("fluid", "c0"), s.fluid.c0, 0., 1e4);
   check_range(w("fluid", "gamma"), s.fluid.gamma, 1., 20., false);
+  check_range(w("fluid", "p_atm"), s.fluid.p_atm, 0., 1e8);
+  check_range(w("fluid", "p_vapour"), s.fluid.p_vapour, 0., s.fluid.p_atm, false);
   if (s.fluid.c0 <= 5. * s.geometry.v0) {
     throw SceneError(w("fluid", "c0") + " = " + fmt(s.fluid.c0) +
                      ": must exceed 5 v0 = " + fmt(5. * s.geometry.v0) +
@@ -249,9 +256,6 @@ void validate(const Scene& s) {
   }
   if (s.physics.inflow) {
     throw SceneError(w("physics", "inflow") + " = true: not available yet (allowed: false)");
-  }
-  if (s.physics.pressure_floor) {
-    throw SceneError(w("physics", "pressure_floor") + " = true: not available yet (allowed: false)");
   }
 }
 
@@ -307,6 +311,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("nu", s.fluid.nu);
     r.get("g", s.fluid.g);
     r.get("gamma", s.fluid.gamma);
+    r.get("p_atm", s.fluid.p_atm);
+    r.get("p_vapour", s.fluid.p_vapour);
     r.reject_unknown();
   }
   {
@@ -317,6 +323,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("lennard_jones", s.physics.lennard_jones);
     r.get("inflow", s.physics.inflow);
     r.get("pressure_floor", s.physics.pressure_floor);
+    r.get("shifting", s.physics.shifting);
     r.reject_unknown();
   }
   {

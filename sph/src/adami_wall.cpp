@@ -1,6 +1,7 @@
 /// \file adami_wall.cpp
 #include "impact/sph/adami_wall.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -22,7 +23,8 @@ void AdamiWall::build(const Particles& P, const CellList& cells, Real radius) {
   }
 }
 
-void AdamiWall::update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, int threads) const {
+void AdamiWall::update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, Real p_floor,
+                       int threads) const {
   const auto n = static_cast<std::ptrdiff_t>(walls_.size());
   const Real r2max = W.support() * W.support();
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -45,7 +47,7 @@ void AdamiWall::update(Particles& P, const CubicSpline& W, const Tait& eos, Real
     }
     Real pw = 0., uw = 0., vw = 0.;
     if (sw > 0.) {
-      pw = (sp + sh) / sw;
+      pw = std::max((sp + sh) / sw, p_floor);
       const Real ub = su / sw, vb = sv / sw;
       const Real nxw = P.nx[w], nyw = P.ny[w];
       const Real un = ub * nxw + vb * nyw;

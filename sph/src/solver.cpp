@@ -42,12 +42,16 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
       P_(std::move(particles)),
       W_(s.h()),
       eos_(s.fluid.rho0, s.fluid.c0, s.fluid.gamma),
-      integrator_(boundary_evolves_, opt.periodic, threads_) {
+      integrator_(boundary_evolves_, opt.periodic, threads_),
+      p_floor_(s.pressure_floor()) {
   const Real h = s.h(), c0 = s.fluid.c0;
   diffusion_ = {s.sph.xi * h * c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.g / (c0 * c0) : 0.};
   viscosity_ = {19.6 * s.fluid.nu, 0.01 * h * h};
   riemann_ = {c0, s.sph.riemann_eta / c0};
   lennard_jones_ = {s.sph.lj_D, s.sph.d0, s.sph.lj_p1, s.sph.lj_p2};
+  shifting_.coeff = 4. * h * s.geometry.v0;
+  shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
+  shifting_.max_step = 0.05 * h;
 
   static constexpr auto table = pass_table(std::make_index_sequence<16>{});
   const int mask = (s.physics.viscosity ? kViscosity : 0) | (s.physics.density_diffusion ? kDiffusion : 0) |
@@ -69,6 +73,7 @@ void Solver::rebuild() {
   for (auto* a : {&rates_, &predicted_}) a->resize(n);
   sides_.resize(n);
   r2min_.assign(n, std::numeric_limits<Real>::infinity());
+  if (scene_.physics.shifting) shift_sums_.resize(n);
   const Real skin = opt_.skin_over_h * W_.h();
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
   P_.permute(cells_.sorted(), scratch_);
@@ -113,13 +118,13 @@ void Solver::refresh_state() {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (evolves(P_.kind[i])) {
       P_.rho[i] = std::exp(P_.log_rho[i]);
-      P_.p[i] = eos_.pressure(P_.rho[i]);  // eq. (4)
+      P_.p[i] = std::max(eos_.pressure(P_.rho[i]), p_floor_);  // eq. (4), floored
     }
     if (!adami || P_.kind[i] == Kind::fluid) side(i);
   }
   if (adami) {
     // The wall's state follows the fluid's just computed.
-    wall_.update(P_, W_, eos_, g_, threads_);
+    wall_.update(P_, W_, eos_, g_, p_floor_, threads_);
     for (const std::int32_t w : wall_.walls()) side(w);
   }
 }
@@ -195,6 +200,24 @@ void Solver::remove_escaped() {
   refresh_state();
 }
 
+void Solver::shift(Real dt) {
+  const auto n = static_cast<std::ptrdiff_t>(P_.size());
+  ShiftSum* sums = shift_sums_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) sums[i] = ShiftSum{};
+  const ParticleShifting::Visitor v(shifting_, sides_.data(), W_, sums);
+  pairs_ += pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P_.kind[i] != Kind::fluid) continue;
+    Real dx, dy;
+    shifting_.shift(sums[i], dt, dx, dy);
+    P_.x[i] += dx;
+    P_.y[i] = opt_.periodic.y ? opt_.periodic.wrap_once(P_.y[i] + dy) : P_.y[i] + dy;
+  }
+  refresh_state();  // the wall's state and the pair sides at the new positions
+}
+
 Real Solver::step(Real t_target) {
   if (scene_.checks.escape == scene::Escape::remove) remove_escaped();
   if (opt_.reorder_every > 0 && steps_ - last_rebuild_ >= opt_.reorder_every) {
@@ -227,6 +250,7 @@ Real Solver::step(Real t_target) {
   rates(predicted_);  // rates at the predicted state
   integrator_.correct(P_, rates_, predicted_, l.dt);
   refresh_state();
+  if (scene_.physics.shifting) shift(l.dt);
   check();
   t_ = l.lands ? t_target : t_ + l.dt;
   dt_ = l.dt;

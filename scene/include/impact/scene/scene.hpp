@@ -50,6 +50,8 @@ struct Fluid {
   double g = 9.81;      ///< gravity magnitude, acting along -y [m/s2]
   double c0 = 1400.;    ///< sound speed [m/s]
   double gamma = 7.;    ///< Tait exponent [-]
+  double p_atm = 1e5;       ///< ambient (atmospheric) pressure; gauge = absolute - p_atm [Pa]
+  double p_vapour = 2.34e3; ///< vapour pressure: the absolute pressure water cavitates at [Pa]
 };
 
 /// [physics]: which terms a scene needs; everything else costs nothing.
@@ -59,7 +61,13 @@ struct Physics {
   bool density_diffusion = false;
   bool lennard_jones = false;
   bool inflow = false;          ///< upstream supply of (h0, v0); reserved for long-term scenes
-  bool pressure_floor = false;  ///< tension limit; reserved for short-term scenes
+  /// Cavitation: no water pressure below the vapour pressure, p >= p_vapour -
+  /// p_atm gauge (SPH: the EOS and the wall's extrapolated pressure are
+  /// clamped; OpenFOAM: pMin = p_vapour absolute).
+  bool pressure_floor = false;
+  /// SPH particle shifting (Sun et al. 2017): particles nudged down their
+  /// concentration gradient each step, against the clumping of tension.
+  bool shifting = false;
 };
 
 /// [sph]: numerics of the Lagrangian solver.
@@ -145,6 +153,9 @@ struct Scene {
   [[nodiscard]] double h() const noexcept { return sph.h_over_d0 * sph.d0; }
   /// Joukowsky pressure rho0 c0 v0 [Pa].
   [[nodiscard]] double p_J() const noexcept { return fluid.rho0 * fluid.c0 * geometry.v0; }
+  /// The pressure floor as a gauge pressure, p_vapour - p_atm [Pa]; -inf
+  /// without [physics] pressure_floor.
+  [[nodiscard]] double pressure_floor() const noexcept;
   /// Acoustic time h0 / c0 [s].
   [[nodiscard]] double acoustic_time() const noexcept { return geometry.h0 / fluid.c0; }
   /// Air above the still-water level up to the domain's top [m].

@@ -30,8 +30,10 @@ class AdamiWall {
   ///        the continuity and viscous terms is the tangential part of the
   ///        Shepard average of the fluid's (free slip; zero at corners, which
   ///        have no normal). With no fluid near it a boundary particle reads
-  ///        p = 0, v = 0. `g` is the gravity along -y (0 without gravity).
-  void update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, int threads) const;
+  ///        p = 0, v = 0. `g` is the gravity along -y (0 without gravity);
+  ///        p_w is floored at `p_floor` (the cavitation floor, or -inf), so
+  ///        that the wall cannot pull on water that leaves it.
+  void update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, Real p_floor, int threads) const;
 
   /// Indices of the boundary particles.
   [[nodiscard]] const std::vector<std::int32_t>& walls() const noexcept { return walls_; }

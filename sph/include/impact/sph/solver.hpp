@@ -3,7 +3,10 @@
 ///        Bovolin (TCFD 2016), section 2.1: it owns the particles and advances
 ///        them one predictor-corrector step (eq. 5) at a time, with the terms
 ///        of terms.hpp that the scene's [physics] table asks for, the step of
-///        eq. (7)-(8), and the wall of the scene's [sph] boundary.
+///        eq. (7)-(8), and the wall of the scene's [sph] boundary; with
+///        [physics] pressure_floor no pressure (EOS or wall) falls below
+///        p_vapour - p_atm, and with [physics] shifting the particles are
+///        shifted after each step (shifting.hpp).
 #pragma once
 
 #include <array>
@@ -20,6 +23,7 @@
 #include "impact/sph/pair_list.hpp"
 #include "impact/sph/particles.hpp"
 #include "impact/sph/rates.hpp"
+#include "impact/sph/shifting.hpp"
 #include "impact/sph/terms.hpp"
 #include "impact/sph/types.hpp"
 
@@ -76,6 +80,7 @@ class Solver {
   void rebuild();         // cell list, arrays in cell order, pair list
   void remove_escaped();  // [checks] escape = "remove"
   void check() const;     // the [checks] of the state; throws Blowup
+  void shift(Real dt);    // [physics] shifting: move the fluid particles after a step
   [[noreturn]] void fail(std::size_t i, const std::string& what) const;
   [[nodiscard]] bool stale_after(Real dt) const;  // would the predictor take a particle past the skin?
   Real rates(Rates& out);  // the rates of the current state; returns the eq. (7) step
@@ -109,6 +114,8 @@ class Solver {
   Viscosity viscosity_{};
   RiemannDissipation riemann_{};
   LennardJones lennard_jones_{};
+  ParticleShifting shifting_{};
+  Real p_floor_;  // [physics] pressure_floor (gauge), -inf without it
 
   Real t_ = 0.;
   Real dt_ = 0.;
@@ -121,6 +128,7 @@ class Solver {
   std::vector<PairSide> sides_;  // what the pair terms read, per particle
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
   std::vector<Real> r2min_;          // squared distance to the nearest listed neighbour (checks)
+  std::vector<ShiftSum> shift_sums_;  // [physics] shifting
 };
 
 }  // namespace impact::sph

@@ -1,0 +1,103 @@
+/// \file shifting.hpp
+/// \brief Particle shifting of the delta-plus SPH of Sun, Colagrossi, Marrone,
+///        Antuono & Zhang (2017, CMAME 315), eq. (20) with its anti-clumping
+///        weight: after each step a fluid particle moves by
+///
+///          dr_a = -4 h U dt sum_b [1 + R (W_ab / W(d0))^n] V_b grad_a W_ab,
+///
+///        R = 0.2, n = 4, U the scene's impact speed (their CFL Ma (2h)^2 with
+///        CFL = c0 dt / h, Ma = U / c0), capped at `max_step` per step. The
+///        sum runs over fluid and wall particles, so a wall is "full" and
+///        nothing is pushed into it. Where the particle's neighbourhood is
+///        open (div r = -sum_b V_b r_ab . grad_a W_ab below `surface_divr`;
+///        2 inside the fluid in 2D) the particle sits at a free surface and is
+///        not shifted, so the surface does not diffuse outwards.
+///
+///        Positions only: density, velocity and pressure are carried as they
+///        are (the shift is a small fraction of d0 per step).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "impact/sph/kernel.hpp"
+#include "impact/sph/terms.hpp"
+#include "impact/sph/types.hpp"
+
+namespace impact::sph {
+
+/// \brief The sums of the shift of one particle.
+struct alignas(32) ShiftSum {
+  Real gx = 0., gy = 0.;  ///< sum_b [1 + R (W/W(d0))^n] V_b grad_a W_ab [1/m]
+  Real divr = 0.;         ///< -sum_b V_b r_ab . grad_a W_ab [-]
+};
+
+/// \brief The shifting term: its constants and the pair visitor of its sums.
+struct ParticleShifting {
+  Real coeff;          ///< 4 h U [m2/s]
+  Real inv_w_d0;       ///< 1 / W(d0)
+  Real R = 0.2;        ///< anti-clumping strength
+  Real surface_divr = 1.5;  ///< div r below this: a free-surface particle, not shifted
+  Real max_step;       ///< largest shift per step [m]
+
+  /// The pair visitor (`PairList::for_each_pair`) summing into `out` (zeroed beforehand).
+  class Visitor {
+   public:
+    Visitor(const ParticleShifting& s, const PairSide* sides, const CubicSpline& W, ShiftSum* out)
+        : s_(s), sides_(sides), W_(W), out_(out) {}
+
+    struct Acc {
+      Real vol;
+      ShiftSum sum;
+    };
+    [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {sides_[i].vol, {}}; }
+
+    void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
+      if (r2 == 0.) return;
+      const Real r = std::sqrt(r2);
+      const Real F = W_.F(r, 1. / r);  // grad_a W_ab = r_ab F
+      const Real w = W_.W(r) * s_.inv_w_d0;
+      const Real w2 = w * w;
+      const Real f = (1. + s_.R * w2 * w2) * F;
+      const Real vb = sides_[j].vol;
+      acc.sum.gx += vb * f * rx;
+      acc.sum.gy += vb * f * ry;
+      acc.sum.divr -= vb * r2 * F;
+      ShiftSum& o = out_[j];  // grad_b W_ba = -r_ab F
+      o.gx -= acc.vol * f * rx;
+      o.gy -= acc.vol * f * ry;
+      o.divr -= acc.vol * r2 * F;
+    }
+
+    void end(std::int32_t i, const Acc& acc) const noexcept {
+      ShiftSum& o = out_[i];
+      o.gx += acc.sum.gx;
+      o.gy += acc.sum.gy;
+      o.divr += acc.sum.divr;
+    }
+
+   private:
+    const ParticleShifting& s_;
+    const PairSide* sides_;
+    const CubicSpline& W_;
+    ShiftSum* out_;
+  };
+
+  /// The shift of a particle over a step dt from its sums (0 at a free surface).
+  void shift(const ShiftSum& s, Real dt, Real& dx, Real& dy) const noexcept {
+    dx = dy = 0.;
+    if (s.divr < surface_divr) return;
+    dx = -coeff * dt * s.gx;
+    dy = -coeff * dt * s.gy;
+    const Real d2 = dx * dx + dy * dy;
+    if (d2 > max_step * max_step) {
+      const Real k = max_step / std::sqrt(d2);
+      dx *= k;
+      dy *= k;
+    }
+  }
+};
+
+}  // namespace impact::sph
