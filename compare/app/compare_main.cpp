@@ -1,6 +1,7 @@
 /// \file compare_main.cpp
 /// \brief The `compare` command:
-///   compare [report] SCENE [--set table.key=value]... [--sph RUN.h5] [--foam CASE] --out DIR [--no-figures]
+///   compare [report] SCENE [--set table.key=value]... [--sph RUN.h5] [--foam CASE]
+///           [--sph-repro RUN.h5] [--foam-repro CASE] --out DIR [--no-figures]
 ///   compare check --tolerances FILE DIR...
 ///   compare summary SCENE_DIR... --out DIR [--targets FILE.toml]
 ///   compare metrics SCENE [--set table.key=value]... --sph RUN.h5
@@ -30,7 +31,7 @@ namespace {
 
 /// What the subcommands take from the command line.
 struct Options {
-  std::string scene, sph, foam, out, tolerances, targets;
+  std::string scene, sph, foam, sph_repro, foam_repro, out, tolerances, targets;
   std::vector<std::string> sets, dirs;
   bool no_figures = false;
 };
@@ -44,7 +45,9 @@ int report(const Options& o) {
   for (const auto* r : {&rs, &rf})
     if (*r)
       for (const auto& w : (*r)->warnings) std::fprintf(stderr, "compare: warning: %s\n", w.c_str());
-  const compare::Inputs in = compare::make_inputs(std::move(s), o.scene, std::move(rs), std::move(rf));
+  compare::Inputs in = compare::make_inputs(std::move(s), o.scene, std::move(rs), std::move(rf));
+  if (!o.sph_repro.empty()) in.sph_repro = compare::read_sph(o.sph_repro);
+  if (!o.foam_repro.empty()) in.foam_repro = compare::read_foam(o.foam_repro);
   const compare::Tables t = compare::make_tables(in);
   compare::write_tables(in, t, o.out);
   std::printf("compare: tables of %s written to %s\n", in.scene.name.c_str(), o.out.c_str());
@@ -153,6 +156,10 @@ int main(int argc, char** argv) {
   add_set(report_cmd, o);
   report_cmd->add_option("--sph", o.sph, "The SPH run file")->type_name("RUN.h5");
   report_cmd->add_option("--foam", o.foam, "The OpenFOAM case folder")->type_name("CASE_DIR");
+  report_cmd->add_option("--sph-repro", o.sph_repro, "The SPH run repeated with v0 x 1.01 (short-term repro_rel)")
+      ->type_name("RUN.h5");
+  report_cmd->add_option("--foam-repro", o.foam_repro, "The OpenFOAM run repeated with v0 x 1.01")
+      ->type_name("CASE_DIR");
   report_cmd->add_option("--out", o.out, "Folder of the tables and figures")->required()->type_name("DIR");
   report_cmd->add_flag("--no-figures", o.no_figures, "Tables only");
   report_cmd->footer("Either --sph or --foam may be left out.");

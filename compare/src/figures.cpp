@@ -167,8 +167,41 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
   }
 
   // Pressure field at each snapshot time: SPH left, OpenFOAM right, one colour scale.
-  const double x0 = std::max(0., s.geometry.L - 2.), ytop = s.geometry.h0 + 0.15;
+  // Short term (runs past 10 h0/c0): wall force and run-up against time.
+  const auto& S = t.short_series;
+  if (t_end > 10. * tA && !S.t.empty()) {
+    std::ostringstream d;
+    d << "# t[ms] wall force SPH, OpenFOAM [kN/m]; run-up SPH, OpenFOAM [m]; area at the floor SPH, OpenFOAM [m2/m]\n";
+    auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
+    const Record* sph = in.sph ? &*in.sph : nullptr;
+    const Record* foam = in.foam ? &*in.foam : nullptr;
+    for (std::size_t i = 0; i < S.t.size(); ++i) {
+      auto force = [&](const Record* r) {
+        return r && r->t.size() > 1 && S.t[i] <= r->t.back() ? at(r->t, r->wall_force, S.t[i]) / 1e3 : NAN;
+      };
+      d << g(1e3 * S.t[i]) << " " << v(force(sph)) << " " << v(force(foam)) << " " << v(S.sph_runup[i]) << " "
+        << v(S.foam_runup[i]) << " " << v(S.sph_area[i]) << " " << v(S.foam_area[i]) << "\n";
+    }
+    write_file(data / "short_term.dat", d.str());
+    std::ostringstream gp;
+    gp << head << "set output 'short_term.png'\nset multiplot layout 3,1 title '" << title << ": short term'\n"
+       << "set grid\nset xrange [0:" << g(1e3 * t_end) << "]\nset key top right\nset datafile missing 'NaN'\n"
+       << "set ylabel 'wall force [kN/m]'\nplot 'data/short_term.dat' u 1:2 w l lw 2 lc rgb '" << colour("sph")
+       << "' t 'SPH', '' u 1:3 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
+       << "set ylabel 'run-up on the wall [m]'\nplot 'data/short_term.dat' u 1:4 w l lw 2 lc rgb '" << colour("sph")
+       << "' t 'SPH', '' u 1:5 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
+       << "set xlabel 't [ms]'\nset ylabel 'water at the floor [m2/m]'\nplot 'data/short_term.dat' u 1:6 w l lw 2 lc rgb '"
+       << colour("sph") << "' t 'SPH', '' u 1:7 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
+       << "unset multiplot\n";
+    write_file(fig / "short_term.gp", gp.str());
+    run_gnuplot(fig / "short_term.gp");
+    out.push_back(fig / "short_term.png");
+  }
+
+  const double x0 = std::max(0., s.geometry.L - 2.);
   for (double st : s.run.snapshot_times) {
+    // the jet climbs the wall after the very short term
+    const double ytop = st > 10. * tA ? s.geometry.height : s.geometry.h0 + 0.15;
     struct Panel { const Record* r; const Snapshot* sn; double pp, lo, d; };
     std::vector<Panel> panels;
     for (const Record* r : in.runs()) {

@@ -41,6 +41,9 @@ Record read_sph(const std::filesystem::path& file) {
     r.e_kinetic = series(se::e_kinetic);
     r.e_potential = series(se::e_potential);
     r.e_elastic = series(se::e_elastic);
+    r.runup = series(se::runup);
+    r.area_at_floor = series(se::area_at_floor);
+    r.pair_min = series(se::pair_min);
     std::vector<hsize_t> dims;
     const std::vector<double> pp = h5::read(root, rf::in(se::group, se::probe_p), &dims);
     const std::size_t nt = r.t.size(), np = r.heights.size();

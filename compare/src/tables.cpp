@@ -4,6 +4,8 @@
 #include "impact/compare/tables.hpp"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,6 +22,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kShortTerm[] = {0.009, 0.010};
+constexpr double kShortMean[] = {0.006, 0.010};  ///< window of the short term's time mean [s]
+constexpr double kReproLimit = 0.10;             ///< repro_rel above this: "not reproducible"
+constexpr double kShortWindow = 0.010;           ///< the short term's impulse window [s]
 constexpr double kLongTermFroude[] = {2.86, 0.1};
 
 /// A CSV field: empty when there is no value.
@@ -60,6 +65,50 @@ double at_snapshot(const Record& r, const std::vector<double>& f, double ts) {
 
 double end_of(const Record& r) { return r.t.empty() ? 0. : r.t.back(); }
 
+/// At each sample, the largest wall pressure over the probes within h0/4 of
+/// the still-water level, and the height of that probe (NaN without one).
+struct NearLevel {
+  std::vector<double> p, y;
+};
+NearLevel near_level(const Record& r, double h0) {
+  NearLevel n;
+  n.p.assign(r.t.size(), kNaN);
+  n.y.assign(r.t.size(), kNaN);
+  for (std::size_t k = 0; k < r.heights.size(); ++k) {
+    if (std::abs(r.heights[k] - h0) > 0.25 * h0) continue;
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      const double p = r.probe[k][i];
+      if (std::isfinite(p) && !(p <= n.p[i])) {
+        n.p[i] = p;
+        n.y[i] = r.heights[k];
+      }
+    }
+  }
+  return n;
+}
+
+/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not reach t1).
+double window_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
+  if (t.empty() || t.back() < t1 * (1. - 1e-9)) return kNaN;
+  double sum = 0.;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] <= t1 * (1. + 1e-9) && std::isfinite(f[i])) {
+      sum += f[i];
+      ++n;
+    }
+  return n ? sum / n : kNaN;
+}
+
+/// A series of r at the times t (NaN outside r's run or where r lacks it).
+std::vector<double> resampled(const Record* r, const std::vector<double>& f, const std::vector<double>& t) {
+  std::vector<double> out(t.size(), kNaN);
+  if (!r || f.size() != r->t.size() || r->t.size() < 2) return out;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] <= r->t.back() * (1. + 1e-9)) out[i] = at(r->t, f, t[i]);
+  return out;
+}
+
 }  // namespace
 
 std::vector<const Record*> Inputs::runs() const {
@@ -71,7 +120,7 @@ std::vector<const Record*> Inputs::runs() const {
 
 Inputs make_inputs(scene::Scene scene, std::string scene_file, std::optional<Record> sph,
                    std::optional<Record> foam) {
-  Inputs in{std::move(scene), std::move(scene_file), std::move(sph), std::move(foam), {}};
+  Inputs in{std::move(scene), std::move(scene_file), std::move(sph), std::move(foam), {}, {}, {}};
   const scene::Scene& s = in.scene;
   for (const Record* r : in.runs())
     if (r->heights != s.probes.heights)
@@ -153,34 +202,89 @@ Tables make_tables(const Inputs& in) {
     if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, t_imp);
     T.impulse.push_back(row);
   }
+  // Over the short term, 0-0.01 s, where a run reaches it: each probe, and
+  // the whole wall (force impulse per width against the depth integral of P).
+  bool reach = false;
+  for (const Record* r : in.runs()) reach = reach || end_of(*r) >= kShortWindow * (1. - 1e-9);
+  if (reach) {
+    for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
+      const double y = s.probes.heights[k], base = s.hydrostatic(y);
+      ImpulseRow row{y, kShortWindow, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
+                     impulse(in.acoustic.t, in.acoustic.probe[k], base, kShortWindow), std::nullopt, std::nullopt};
+      if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, kShortWindow);
+      if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, kShortWindow);
+      T.impulse.push_back(row);
+    }
+    const int n = 400;  // the depth integral of P(y), Simpson's rule
+    double P = 0.;
+    for (int i = 0; i <= n; ++i) {
+      const double w = (i == 0 || i == n) ? 1. : (i % 2 ? 4. : 2.);
+      P += w * pressure_impulse(G.h0 * i / n, G.h0, s.fluid.rho0, G.v0);
+    }
+    P *= G.h0 / (3. * n);
+    const double F_still = s.physics.gravity ? 0.5 * s.fluid.rho0 * s.fluid.g * G.h0 * G.h0 : 0.;
+    ImpulseRow wall{kNaN, kShortWindow, P, kNaN, std::nullopt, std::nullopt};
+    if (in.sph) wall.sph = impulse(in.sph->t, in.sph->wall_force, F_still, kShortWindow);
+    if (in.foam) wall.foam = impulse(in.foam->t, in.foam->wall_force, F_still, kShortWindow);
+    T.impulse.push_back(wall);
+  }
 
-  // Short term: the largest wall pressure within h0/4 of the still-water level.
+  // Short term: the largest wall pressure within h0/4 of the still-water
+  // level at each ST, its time mean over 6-10 ms, and its change in the runs
+  // repeated with v0 x 1.01.
+  auto repro_of = [&](const Record* r) -> const Record* {
+    const auto& rep = r == (in.sph ? &*in.sph : nullptr) ? in.sph_repro : in.foam_repro;
+    return rep ? &*rep : nullptr;
+  };
   for (double st : kShortTerm) {
     for (const Record* r : in.runs()) {
-      ShortTermRow row{r->solver, c0, st, {}, {}, {}, r->ct_s, ""};
-      if (end_of(*r) < st) {
+      ShortTermRow row{r->solver, c0, st, {}, {}, {}, {}, {}, r->ct_s, ""};
+      if (end_of(*r) < st * (1. - 1e-6)) {
         row.status = "not run (run ends at " + fmt("%.3g", end_of(*r)) + " s)";
-      } else {
-        double best = -std::numeric_limits<double>::infinity();
-        for (std::size_t k = 0; k < r->heights.size(); ++k) {
-          if (std::abs(r->heights[k] - G.h0) > 0.25 * G.h0) continue;
-          const double p = at_snapshot(*r, r->probe[k], st);
-          if (p > best) { best = p; row.y_m = r->heights[k]; }
-        }
-        if (row.y_m) {
-          row.peak_pa = best;
-          row.peak_abs_pa = best + 1e5;
-          row.status = "ok";
-        } else {
-          row.status = "no probe within h0/4 of the still-water level";
+        T.short_term.push_back(row);
+        continue;
+      }
+      const NearLevel n = near_level(*r, G.h0);
+      const double p = at_snapshot(*r, n.p, st);
+      if (!std::isfinite(p)) {
+        row.status = "no probe within h0/4 of the still-water level";
+        T.short_term.push_back(row);
+        continue;
+      }
+      row.peak_pa = p;
+      row.peak_abs_pa = p + s.fluid.p_atm;
+      row.y_m = at_snapshot(*r, n.y, st);
+      if (const double m = window_mean(r->t, n.p, kShortMean[0], kShortMean[1]); std::isfinite(m)) row.mean_pa = m;
+      if (!r->ct.empty()) row.ct_s = at_snapshot(*r, r->ct, st);
+      row.status = "ok";
+      if (const Record* rep = repro_of(r)) {
+        const double q = end_of(*rep) >= st * (1. - 1e-6) ? at_snapshot(*rep, near_level(*rep, G.h0).p, st) : kNaN;
+        if (std::isfinite(q)) {
+          row.repro_rel = std::abs(q - p) / std::abs(p);
+          if (*row.repro_rel > kReproLimit) row.status = "not reproducible";
         }
       }
       T.short_term.push_back(row);
     }
     if (const auto pp = paper_panel(G.h0, G.v0, G.L, s.fluid.rho0, c0, st)) {
       const char* why = "paper: peak of the field; gauge or absolute not stated";
-      T.short_term.push_back({"paper-sph", c0, st, pp->sph_pa, {}, {}, pp->sph_ct, why});
-      T.short_term.push_back({"paper-flow3d", c0, st, pp->flow3d_pa, {}, {}, pp->flow3d_ct, why});
+      T.short_term.push_back({"paper-sph", c0, st, pp->sph_pa, {}, {}, {}, {}, pp->sph_ct, why});
+      T.short_term.push_back({"paper-flow3d", c0, st, pp->flow3d_pa, {}, {}, {}, {}, pp->flow3d_ct, why});
+    }
+  }
+
+  // Run-up and cavitated area, on the SPH run's times (else OpenFOAM's).
+  {
+    const Record* grid = in.sph ? &*in.sph : (in.foam ? &*in.foam : nullptr);
+    if (grid) {
+      ShortTermSeries& S = T.short_series;
+      S.t = grid->t;
+      const Record* sph = in.sph ? &*in.sph : nullptr;
+      const Record* foam = in.foam ? &*in.foam : nullptr;
+      S.sph_runup = resampled(sph, sph ? sph->runup : std::vector<double>{}, S.t);
+      S.foam_runup = resampled(foam, foam ? foam->runup : std::vector<double>{}, S.t);
+      S.sph_area = resampled(sph, sph ? sph->area_at_floor : std::vector<double>{}, S.t);
+      S.foam_area = resampled(foam, foam ? foam->area_at_floor : std::vector<double>{}, S.t);
     }
   }
 
@@ -250,6 +354,11 @@ std::string markdown(const Inputs& in, const Tables& T) {
     for (const auto& w : r->warnings) o << "- **warning**: " << w << "\n";
   if (in.runs().empty()) o << "- no solver run given: references only\n";
   for (const Record* r : in.runs()) {
+    if (r->pair_min.size() == r->t.size() && !r->t.empty()) {
+      const auto it = std::min_element(r->pair_min.begin(), r->pair_min.end());
+      o << "- " << long_name(r->solver) << " nearest particle pair over the run: " << fmt("%.3f", *it / s.sph.d0)
+        << " d0 at t = " << fmt("%.4g", r->t[static_cast<std::size_t>(it - r->pair_min.begin())]) << " s\n";
+    }
     if (r->e_kinetic.size() == r->t.size() && r->t.size() > 1) {
       auto E = [&](std::size_t i) { return r->e_kinetic[i] + r->e_potential[i] + r->e_elastic[i]; };
       const std::size_t n = r->t.size() - 1;
@@ -298,24 +407,54 @@ std::string markdown(const Inputs& in, const Tables& T) {
        "rarefaction arrives); all: from impact to min(1 ms, 2 L/c0, end of run).\n\n";
 
   if (!T.impulse.empty()) {
-    o << "## Wall pressure impulse over 0-" << fmt("%.3g", 1e3 * T.impulse.front().window_s)
-      << " ms [Pa s] (hydrostatic part removed)\n\n"
-         "| y [m] | Cooker-Peregrine P(y) | acoustic series | SPH | OpenFOAM |\n|---|---|---|---|---|\n";
+    o << "## Wall pressure impulse [Pa s] (hydrostatic part removed)\n\n"
+         "| y [m] | window [ms] | Cooker-Peregrine P(y) | acoustic series | SPH | OpenFOAM |\n|---|---|---|---|---|---|\n";
     auto pas = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.1f", *v) : "-"; };
     for (const auto& r : T.impulse)
-      o << "| " << num(r.y) << " | " << pas(r.cooker_peregrine) << " | " << pas(r.acoustic) << " | " << pas(r.sph)
-        << " | " << pas(r.foam) << " |\n";
+      o << "| " << (std::isfinite(r.y) ? num(r.y) : "whole wall [N s/m]") << " | " << fmt("%.3g", 1e3 * r.window_s)
+        << " | " << pas(r.cooker_peregrine) << " | " << pas(r.acoustic) << " | " << pas(r.sph) << " | "
+        << pas(r.foam) << " |\n";
     o << "\nP(y) is the limit of the acoustic impulse for long times; over a window of a few h0/c0 "
-         "the acoustic column shows how far that limit is.\n\n";
+         "the acoustic column shows how far that limit is (the series holds to 2 L/c0 only). With "
+         "cavitation the impulse over the short term need not equal P(y).\n\n";
   }
 
   o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
-       "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | status |\n|---|---|---|---|---|---|\n";
+       "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | mean 6-10 ms [Pa] | v0 x 1.01 change | CT [s] | status |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
   for (const auto& r : T.short_term)
-    o << "| " << long_name(r.solver) << " | " << num(r.st) << " | " << (r.peak_pa ? fmt("%.4g", *r.peak_pa) : "-")
-      << " | " << (r.peak_abs_pa ? fmt("%.4g", *r.peak_abs_pa) : "-") << " | " << (r.y_m ? num(*r.y_m) : "-")
-      << " | " << r.status << " |\n";
-  o << "\nAbsolute = gauge + 1e5 Pa (the OpenFOAM case's ambient).\n\n";
+    o << "| " << long_name(r.solver) << " | " << num(r.st) << " | " << g4(r.peak_pa) << " | " << g4(r.peak_abs_pa)
+      << " | " << g4(r.y_m) << " | " << g4(r.mean_pa) << " | "
+      << (r.repro_rel ? fmt("%.1f %%", 100. * *r.repro_rel) : "-") << " | " << g4(r.ct_s) << " | " << r.status
+      << " |\n";
+  o << "\nAbsolute = gauge + [fluid] p_atm = " << num(s.fluid.p_atm) << " Pa. "
+    << (s.physics.pressure_floor ? "Cavitation floor on: no water pressure below p_vapour - p_atm = " +
+                                       num(s.fluid.p_vapour - s.fluid.p_atm) + " Pa gauge.\n\n"
+                                 : std::string("No cavitation floor.\n\n"));
+  const auto& S = T.short_series;
+  if (!S.t.empty()) {
+    auto last_and_peak = [&](const std::vector<double>& f) {
+      double last = kNaN, peak = kNaN, t_peak = kNaN;
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (std::isfinite(f[i])) {
+          last = f[i];
+          if (!(f[i] <= peak)) { peak = f[i]; t_peak = S.t[i]; }
+        }
+      return std::array<double, 3>{last, peak, t_peak};
+    };
+    o << "## Run-up and cavitation (runup.csv, cavitation.csv)\n\n"
+         "| solver | run-up at the end [m] | highest run-up [m] | largest area at the floor [m2/m] | at t [s] |\n"
+         "|---|---|---|---|---|\n";
+    for (const auto& [name, ru, ar] : {std::tuple{"SPH", &S.sph_runup, &S.sph_area},
+                                       std::tuple{"OpenFOAM", &S.foam_runup, &S.foam_area}}) {
+      const auto a = last_and_peak(*ru), b = last_and_peak(*ar);
+      if (!std::isfinite(a[0]) && !std::isfinite(b[0])) continue;
+      o << "| " << name << " | " << g4(a[0]) << " | " << g4(a[1]) << " | " << g4(b[1]) << " | " << g4(b[2]) << " |\n";
+    }
+    o << "\nRun-up: the highest wet point on the wall face (SPH: fluid within d0 of it; OpenFOAM: "
+         "alpha.water >= 0.5 in the wall's column of cells). Area at the floor: water at p <= p_vapour - p_atm.\n\n";
+  }
 
   o << "## Long term\n\n| Fr | regime | run-up [m] | h1 [m] | bore speed [m/s] | wall force [N/m] | "
        "rho0 g h1^2/2 [N/m] | status |\n|---|---|---|---|---|---|---|---|\n";
@@ -352,11 +491,23 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
   write_file(dir / "wall_impulse.csv", im.str());
 
   std::ostringstream st;
-  st << "solver,c0,st,peak_pa,peak_abs_pa,y_m,ct_s,status\n";
+  st << "solver,c0,st,peak_pa,peak_abs_pa,y_m,mean_pa,repro_rel,ct_s,status\n";
   for (const auto& r : T.short_term)
     st << r.solver << "," << num(r.c0) << "," << num(r.st) << "," << num(r.peak_pa) << ","
-       << num(r.peak_abs_pa) << "," << num(r.y_m) << "," << num(r.ct_s) << ",\"" << r.status << "\"\n";
+       << num(r.peak_abs_pa) << "," << num(r.y_m) << "," << num(r.mean_pa) << "," << num(r.repro_rel) << ","
+       << num(r.ct_s) << ",\"" << r.status << "\"\n";
   write_file(dir / "short_term.csv", st.str());
+
+  const auto& S = T.short_series;
+  std::ostringstream rc, cv;
+  rc << "t,sph_m,foam_m\n";
+  cv << "t,sph_m2,foam_m2\n";
+  for (std::size_t i = 0; i < S.t.size(); ++i) {
+    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "\n";
+    cv << num(S.t[i]) << "," << num(S.sph_area[i]) << "," << num(S.foam_area[i]) << "\n";
+  }
+  write_file(dir / "runup.csv", rc.str());
+  write_file(dir / "cavitation.csv", cv.str());
 
   std::ostringstream lt;
   lt << "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status\n";
@@ -379,8 +530,9 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
     const bool energy = r->e_kinetic.size() == r->t.size();
     const bool volume = r->water_volume.size() == r->t.size();
     const bool mass = r->water_mass.size() == r->t.size();
+    const bool pairs = r->pair_min.size() == r->t.size();
     ts << "t,p_max,p_max_x,p_max_y,wall_force" << (energy ? ",e_kinetic,e_potential,e_elastic" : "")
-       << (volume ? ",water_volume" : "") << (mass ? ",water_mass" : "")
+       << (volume ? ",water_volume" : "") << (mass ? ",water_mass" : "") << (pairs ? ",pair_min" : "")
        << (r->ct.size() == r->t.size() ? ",ct" : "") << "\n";
     for (std::size_t i = 0; i < r->t.size(); ++i) {
       ts << num(r->t[i]) << "," << num(r->p_max[i]) << "," << num(r->p_max_x[i]) << "," << num(r->p_max_y[i]) << ","
@@ -388,6 +540,7 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
       if (energy) ts << "," << num(r->e_kinetic[i]) << "," << num(r->e_potential[i]) << "," << num(r->e_elastic[i]);
       if (volume) ts << "," << num(r->water_volume[i]);
       if (mass) ts << "," << num(r->water_mass[i]);
+      if (pairs) ts << "," << num(r->pair_min[i]);
       if (r->ct.size() == r->t.size()) ts << "," << num(r->ct[i]);
       ts << "\n";
     }

@@ -1,6 +1,7 @@
 /// \file observables.cpp
 #include "impact/sph/observables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -48,6 +49,32 @@ Vec2 momentum(const Particles& P) {
     if (P.kind[i] == Kind::fluid) m += P.mass[i] * Vec2(P.u[i], P.v[i]);
   }
   return m;
+}
+
+}  // namespace impact::sph
+
+namespace impact::sph {
+
+Real runup(const Particles& P, Real L, Real band) {
+  Real top = 0.;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) reduction(max : top)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] == Kind::fluid && P.x[i] >= L - band) top = std::max(top, P.y[i]);
+  }
+  return top;
+}
+
+Real area_at_floor(const Particles& P, Real p_floor) {
+  // The floor clamps p to p_floor exactly; a relative margin takes the rounding.
+  const Real at = p_floor + 1e-9 * std::abs(p_floor);
+  Real area = 0.;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) reduction(+ : area)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] == Kind::fluid && P.p[i] <= at) area += P.mass[i] / P.rho[i];
+  }
+  return area;
 }
 
 }  // namespace impact::sph

@@ -96,7 +96,10 @@ class RunWriter {
     const FieldPeak f = field_peak(S.particles());
     const Energy e = energy(S.particles(), S.eos(), S.gravity());
     const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
-                           wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct};
+                           wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct,
+                           runup(S.particles(), scene_.geometry.L, scene_.sph.d0),
+                           area_at_floor(S.particles(), scene_.fluid.p_vapour - scene_.fluid.p_atm),
+                           S.nearest_pair()};
     for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
     const double xp = probe_x(scene_);
     row_p_.clear();

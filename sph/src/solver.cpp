@@ -170,6 +170,14 @@ const Rates& Solver::compute_rates_now() {
   return rates_;
 }
 
+Real Solver::nearest_pair() const {
+  Real r2 = std::numeric_limits<Real>::infinity();
+  const auto n = static_cast<std::ptrdiff_t>(P_.size());
+#pragma omp parallel for schedule(static) reduction(min : r2) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) r2 = std::min(r2, r2min_[i]);
+  return std::sqrt(r2);
+}
+
 void Solver::fail(std::size_t i, const std::string& what) const {
   throw Blowup("step " + std::to_string(steps_) + ", ST " + number(t_, 6) + " s: particle " +
                std::to_string(P_.id[i]) + " at (" + number(P_.x[i], 6) + ", " + number(P_.y[i], 6) +

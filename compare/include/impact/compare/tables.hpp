@@ -19,6 +19,9 @@ struct Inputs {
   scene::Scene scene;
   std::string scene_file;
   std::optional<Record> sph, foam;
+  /// The same runs repeated with v0 x 1.01 (the short term's test of
+  /// reproducibility); absent when not run.
+  std::optional<Record> sph_repro, foam_repro;
   Record acoustic;  ///< solver "acoustic": the strip series at the probe heights
 
   /// The records present, SPH first, then OpenFOAM.
@@ -48,7 +51,8 @@ struct AgreementRow {
   int samples = 0;
 };
 
-/// Wall pressure impulse at one probe height.
+/// Wall pressure impulse at one probe height, or (y NaN) of the whole wall:
+/// the force impulse per width [N s/m] against the integral of P(y) over the depth.
 struct ImpulseRow {
   double y = 0., window_s = 0.;
   double cooker_peregrine = 0.;  ///< P(y), the incompressible limit [Pa s]
@@ -60,8 +64,18 @@ struct ImpulseRow {
 struct ShortTermRow {
   std::string solver;  ///< sph, foam, paper-sph, paper-flow3d
   double c0 = 0., st = 0.;
-  std::optional<double> peak_pa, peak_abs_pa, y_m, ct_s;
-  std::string status;  ///< "ok", "not run (...)", or what the paper leaves unsaid
+  std::optional<double> peak_pa, peak_abs_pa, y_m;
+  std::optional<double> mean_pa;    ///< time mean over 6-10 ms of the peak near the still-water level
+  std::optional<double> repro_rel;  ///< |peak(v0 x 1.01) - peak| / |peak|
+  std::optional<double> ct_s;
+  std::string status;  ///< "ok", "not reproducible", "not run (...)", or what the paper leaves unsaid
+};
+
+/// Run-up and cavitated area against time, both solvers on one time grid.
+struct ShortTermSeries {
+  std::vector<double> t;
+  std::vector<double> sph_runup, foam_runup;  ///< highest wet point on the wall face [m] (NaN: no value)
+  std::vector<double> sph_area, foam_area;    ///< water area at the cavitation floor [m2/m]
 };
 
 /// Long-term outcome for one Froude number.
@@ -78,6 +92,7 @@ struct Tables {
   std::vector<AgreementRow> wall_agreement;
   std::vector<ImpulseRow> impulse;
   std::vector<ShortTermRow> short_term;
+  ShortTermSeries short_series;
   std::vector<LongTermRow> long_term;
 };
 
@@ -87,7 +102,8 @@ struct Tables {
 [[nodiscard]] Tables make_tables(const Inputs& in);
 
 /// \brief Write the tables into dir: very_short.csv, wall_agreement.csv,
-///        wall_impulse.csv, short_term.csv, long_term.csv, runs.csv (each run's
+///        wall_impulse.csv, short_term.csv, runup.csv, cavitation.csv,
+///        long_term.csv, runs.csv (each run's
 ///        settings and CT), series_<solver>.csv (field peak, wall force, energy
 ///        or water volume, CT at each t),
 ///        wall_pressure_<solver>.csv for each series and tables.md. Each file

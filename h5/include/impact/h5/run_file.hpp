@@ -62,11 +62,15 @@ inline constexpr const char* e_kinetic = "e_kinetic";
 inline constexpr const char* e_potential = "e_potential";
 inline constexpr const char* e_elastic = "e_elastic";
 inline constexpr const char* ct = "ct";
+inline constexpr const char* runup = "runup";                ///< highest fluid within d0 of the wall face [m]
+inline constexpr const char* area_at_floor = "area_at_floor";  ///< fluid area at p <= p_vapour - p_atm [m2/m]
+inline constexpr const char* pair_min = "pair_min";          ///< nearest pair of the fluid (fluid or wall partner) [m]
 inline constexpr const char* probe_p = "probe_p";                    ///< rows = samples, columns = probes
 inline constexpr const char* probe_kernel_sum = "probe_kernel_sum";  ///< the same shape
 /// The one-column series, in the order the writer appends them.
 inline constexpr const char* scalars[] = {t,          step,      dt,          p_max,      p_max_x, p_max_y,
-                                          wall_force, e_kinetic, e_potential, e_elastic, ct};
+                                          wall_force, e_kinetic, e_potential, e_elastic, ct,
+                                          runup,      area_at_floor, pair_min};
 }  // namespace series
 
 /// Particle snapshots: `snapshots/NNNN/` with attributes t and step.

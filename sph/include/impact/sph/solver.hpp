@@ -70,6 +70,10 @@ class Solver {
   /// Fluid particles removed so far for leaving the domain box ([checks] escape = "remove").
   [[nodiscard]] long removed() const noexcept { return removed_; }
 
+  /// Distance of the nearest pair with a fluid particle in it at the last
+  /// rate evaluation [m] (infinity when there is none).
+  [[nodiscard]] Real nearest_pair() const;
+
   /// \brief Rates of the current state (for tests).
   const Rates& compute_rates_now();
 
