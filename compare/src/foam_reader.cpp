@@ -256,6 +256,32 @@ double get(const std::map<std::string, std::string, std::less<>>& e, std::string
   return *v;
 }
 
+/// The internal field of an ASCII volScalarField file ("uniform v" gives n copies).
+std::vector<double> internal_field(const fs::path& f, std::size_t n) {
+  std::ifstream in(f);
+  if (!in) throw ReadError(f.string() + ": missing or unreadable");
+  std::string w;
+  while (in >> w && w != "internalField") {
+  }
+  if (!in) throw ReadError(f.string() + ": no internalField");
+  in >> w;
+  if (w == "uniform") {
+    double v = 0.;
+    if (!(in >> v)) throw ReadError(f.string() + ": internalField uniform without a value");
+    return std::vector<double>(n, v);
+  }
+  std::size_t count = 0;
+  char open = 0;
+  if (w != "nonuniform" || !(in >> w) || w != "List<scalar>" || !(in >> count >> open) || open != '(')
+    throw ReadError(f.string() + ": internalField is neither uniform nor a nonuniform List<scalar>");
+  if (count != n)
+    throw ReadError(f.string() + ": " + std::to_string(count) + " values, the mesh has " + std::to_string(n) + " cells");
+  std::vector<double> v(count);
+  for (double& x : v)
+    if (!(in >> x)) throw ReadError(f.string() + ": internalField cut short");
+  return v;
+}
+
 /// One snapshot: the mid-plane raw files of one time folder.
 Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
   const Table P = read_table(dir / "p_midPlane.raw");
@@ -385,6 +411,47 @@ Record read_foam(const fs::path& case_dir) {
   const auto mass = per_step(schema::water_mass, one_column("weightedVolIntegratealpha.water"));
   r.steps = static_cast<long>(minmax.size());
 
+  // Run-up and the water at the cavitation floor (cases written with them:
+  // caseSettings holds fieldEvery).
+  std::vector<std::vector<double>> column;
+  std::vector<double> column_y;
+  std::vector<std::pair<double, double>> floor_area;  // (t, area)
+  if (cs.contains(schema::key::fieldEvery)) {
+    column = series(
+        pp, schema::wall_column.name, schema::wall_column.file,
+        [&](const Table& t) {
+          std::vector<double> ys;
+          for (const auto& c : t.comments)
+            if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) && number(c[3]))
+              ys.push_back(*number(c[3]));
+          if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
+          column_y = ys;
+          check_width(t, 1 + ys.size());
+          std::vector<std::size_t> cols(1 + ys.size());
+          for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
+          return cols;
+        },
+        tol);
+    check_covers(column, (pp / schema::wall_column.name).string(), interval, dt, interval, end);
+    const double pMin = get(cs, schema::key::pMin, cs_file), cell = get(cs, schema::key::cell, cs_file);
+    const auto n_cells = static_cast<std::size_t>(get(cs, "nCells", cs_file));
+    const double at_floor = pMin * (1. + 1e-6) + 1e-6;
+    for (const auto& d : fs::directory_iterator(case_dir)) {
+      const auto t = number(d.path().filename().string());
+      if (!d.is_directory() || !t || *t <= 0. || !fs::exists(d.path() / "alpha.water") || !fs::exists(d.path() / "p"))
+        continue;
+      const auto p = internal_field(d.path() / "p", n_cells);
+      const auto a = internal_field(d.path() / "alpha.water", n_cells);
+      double area = 0.;
+      for (std::size_t c = 0; c < n_cells; ++c)
+        if (p[c] <= at_floor) area += std::clamp(a[c], 0., 1.) * cell * cell;
+      floor_area.emplace_back(*t, area);
+    }
+    floor_area.emplace_back(0., 0.);  // the initial state is above the floor
+    std::sort(floor_area.begin(), floor_area.end());
+    if (floor_area.size() < 2) throw ReadError(case_dir.string() + ": no time folder holds p and alpha.water (floorFields)");
+  }
+
   r.probe.assign(r.heights.size(), {});
   for (const auto& row : probes) {
     const double t = row[0];
@@ -397,6 +464,23 @@ Record read_foam(const fs::path& case_dir) {
     r.wall_force.push_back(nearest(force, t, dt, (pp / schema::wall_force.name).string())[1] / zThick);
     r.water_volume.push_back(nearest(volume, t, dt, (pp / schema::water_volume.name).string())[1] / zThick);
     r.water_mass.push_back(nearest(mass, t, dt, (pp / schema::water_mass.name).string())[1] / zThick);
+    if (!column.empty()) {
+      // the top of the highest cell of the wall's column that is water (alpha >= 0.5)
+      const auto& row = nearest(column, t, dt, (pp / schema::wall_column.name).string());
+      double top = 0.;
+      for (std::size_t k = 0; k < column_y.size(); ++k)
+        if (row[1 + k] >= 0.5) top = std::max(top, column_y[k] + 0.5 * get(cs, schema::key::cell, cs_file));
+      r.runup.push_back(top);
+      // the area at the floor between the field writes (NaN outside them)
+      double area = kNaN;
+      for (std::size_t k = 0; k + 1 < floor_area.size(); ++k)
+        if (t >= floor_area[k].first - 0.5 * dt && t <= floor_area[k + 1].first + 0.5 * dt) {
+          const double w = std::clamp((t - floor_area[k].first) / (floor_area[k + 1].first - floor_area[k].first), 0., 1.);
+          area = floor_area[k].second + w * (floor_area[k + 1].second - floor_area[k].second);
+          break;
+        }
+      r.area_at_floor.push_back(area);
+    }
   }
 
   // Snapshots: postProcessing/snapshot<k>/<time>/.

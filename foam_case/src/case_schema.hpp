@@ -19,6 +19,8 @@ inline constexpr const char* probeEvery = "probeEvery";  ///< time steps between
 inline constexpr const char* cell = "cell";              ///< square cell size [m]
 inline constexpr const char* snapshotTimes = "snapshotTimes";          ///< list [s]
 inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dictionary of snapshot<k>
+inline constexpr const char* pMin = "pMin";                  ///< lowest absolute pressure [Pa]
+inline constexpr const char* fieldEvery = "fieldEvery";      ///< time steps between writes of p, alpha.water
 inline constexpr const char* checkCourantMax = "checkCourantMax";    ///< the log check's Courant limit
 inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's absolute pressure limit [Pa]
 }  // namespace key
@@ -36,9 +38,12 @@ inline constexpr FunctionObject pressure_min_max{"pressureMinMax", "fieldMinMax.
 inline constexpr FunctionObject water_volume{"waterVolume", "volFieldValue.dat"};      ///< alpha integral
 inline constexpr FunctionObject water_mass{"waterMass", "volFieldValue.dat"};          ///< rho alpha integral
 inline constexpr FunctionObject wall_force{"wallForce", "force.dat"};                  ///< pressure force on the wall
+inline constexpr FunctionObject wall_column{"wallColumn", "alpha.water"};  ///< alpha.water in every wall cell
+/// writeObjects of p and alpha.water into the time folders (no postProcessing file)
+inline constexpr FunctionObject floor_fields{"floorFields", ""};
 /// The functions of system/sampling, all of them.
-inline constexpr FunctionObject sampling[] = {wall_probes,  cell_probes, pressure_min_max,
-                                              water_volume, water_mass,  wall_force};
+inline constexpr FunctionObject sampling[] = {wall_probes, cell_probes, pressure_min_max, water_volume,
+                                              water_mass,  wall_force,  wall_column,      floor_fields};
 
 /// Snapshot k is the surfaces function "snapshot<k>" (caseSettings snapshotFunctions).
 inline constexpr const char* snapshot_prefix = "snapshot";

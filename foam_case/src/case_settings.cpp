@@ -52,6 +52,8 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   c.p_min = s.physics.pressure_floor ? s.fluid.p_vapour : kPMin;
   c.water_rho0 = s.fluid.rho0 - c.p_amb / (s.fluid.c0 * s.fluid.c0);
   c.probe_every = std::max(1L, static_cast<long>(std::floor(s.probes.interval / c.dt + 1e-9)));
+  // Twenty writes of p and alpha.water over the run, at whole probe intervals.
+  c.field_every = std::max(c.probe_every, c.probe_every * std::lround(c.n_steps / (20. * c.probe_every)));
   for (double t : s.run.snapshot_times) {
     const long k = std::lround(t / c.dt);
     if (k < 1 || k > c.n_steps) continue;
@@ -91,7 +93,7 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   o << "\n// Ambient state and derived water properties\n";
   put(schema::key::pAmb, num(c.p_amb), "ambient pressure [fluid] p_atm; gauge = p - pAmb [Pa]");
   put("TAmb", num(kTemperature), "temperature of both phases [K]");
-  put("pMin", num(c.p_min),
+  put(schema::key::pMin, num(c.p_min),
       s.physics.pressure_floor ? "lowest absolute pressure: [fluid] p_vapour ([physics] pressure_floor) [Pa]"
                                : "lowest absolute pressure the solver allows (no [physics] pressure_floor) [Pa]");
   put("waterR", num(c.water_R), "perfectFluid R = c0^2/TAmb, psi = 1/(R T) = 1/c0^2");
@@ -133,6 +135,11 @@ std::string case_settings(const scene::Scene& s, const SettingsOptions& opt) {
   o << "wallProbeLocations  // on the wall face (patchProbes)\n(\n";
   for (double y : s.probes.heights) o << "    (" << num(g.L) << " " << num(y) << " " << num(c.z_mid) << ")\n";
   o << ");\n";
+  o << "wallColumnLocations // the centres of the wall's column of cells (run-up)\n(\n";
+  for (int j = 0; j < c.ny; ++j)
+    o << "    (" << num(g.L - 0.5 * c.dx) << " " << num((j + 0.5) * c.dx) << " " << num(c.z_mid) << ")\n";
+  o << ");\n";
+  put(schema::key::fieldEvery, std::to_string(c.field_every), "steps between writes of p and alpha.water (area at the floor)");
   o << "cellProbeLocations  // in the water next to the wall (probes)\n(\n";
   for (double y : s.probes.heights) o << "    (" << num(x_in) << " " << num(y) << " " << num(c.z_mid) << ")\n";
   o << ");\n";

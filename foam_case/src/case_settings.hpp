@@ -38,6 +38,7 @@ struct CaseNumbers {
   double p_min = 0.;       ///< lowest absolute pressure (pMin) [Pa]
   double water_rho0 = 0.;  ///< perfectFluid rho0, so that rho(p_atm) = scene rho0 [kg/m3]
   long probe_every = 1;    ///< probes write every this many steps
+  long field_every = 1;    ///< p and alpha.water are written every this many steps
   std::vector<double> snapshots;   ///< snapshot times that fall within the run [s]
   std::vector<long> snapshot_steps;  ///< the time step nearest each snapshot
 };

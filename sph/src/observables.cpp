@@ -60,7 +60,7 @@ Real runup(const Particles& P, Real L, Real band) {
   const auto n = static_cast<std::ptrdiff_t>(P.size());
 #pragma omp parallel for schedule(static) reduction(max : top)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (P.kind[i] == Kind::fluid && P.x[i] >= L - band) top = std::max(top, P.y[i]);
+    if (P.kind[i] == Kind::fluid && P.x[i] >= L - band) top = std::max(top, P.y[i] + 0.5 * band);
   }
   return top;
 }

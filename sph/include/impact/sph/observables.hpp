@@ -38,8 +38,8 @@ struct ProbeReading {
 [[nodiscard]] Energy energy(const Particles& P, const Tait& eos, Real g);
 /// \brief Total momentum of the fluid [kg m/s per m].
 [[nodiscard]] Vec2 momentum(const Particles& P);
-/// \brief Run-up: the highest fluid particle within `band` of the wall face
-///        x = L (x >= L - band) [m]; 0 when none is.
+/// \brief Run-up: the top (y + band / 2) of the highest fluid particle within
+///        `band` (d0) of the wall face x = L (x >= L - band) [m]; 0 when none is.
 [[nodiscard]] Real runup(const Particles& P, Real L, Real band);
 /// \brief Area of the fluid at or below the pressure `p_floor` (the
 ///        cavitation floor), sum of m / rho [m2 per m].
