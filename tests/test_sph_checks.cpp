@@ -29,8 +29,10 @@ using impact::test::temp_dir;
 
 /// Runs the coarse paper scene with `set` and returns the run error's text,
 /// checking that the run file says the same and is marked incomplete.
+/// Without particle shifting, which evens out the corner of the impact front
+/// where the step first shrinks.
 std::string failed_run(const std::string& name, const std::vector<std::string>& set) {
-  std::vector<std::string> o = {"sph.d0=0.02", "run.end_time=2e-4", "run.snapshot_times=[]"};
+  std::vector<std::string> o = {"sph.d0=0.02", "run.end_time=2e-4", "run.snapshot_times=[]", "physics.shifting=false"};
   o.insert(o.end(), set.begin(), set.end());
   const auto s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml", o, name);
   const auto dir = temp_dir(name);

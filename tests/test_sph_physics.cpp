@@ -273,10 +273,11 @@ TEST(PaperScene, ShippedConfigurationHoldsJoukowskyAndTheAcousticPlateau) {
 // read the acoustic series; this measures the difference.
 TEST(PaperScene, ProbePositionAcrossTheWallChangesTheBedReadingLittle) {
   const double d0 = 0.01;
+  // The paper's scheme: no Riemann front, no shifting.
   const auto face = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]",
-                                 "sph.front=\"none\""});
+                                 "sph.front=\"none\"", "physics.shifting=false"});
   const auto inside = paper_scene({"sph.d0=0.01", "run.end_time=4e-4", "run.snapshot_times=[]",
-                                   "sph.front=\"none\"",
+                                   "sph.front=\"none\"", "physics.shifting=false",
                                    "probes.x_offset=" + std::to_string(1.5 * 1.3 * d0)});
   const auto dir = temp_dir("probes");
   RunOptions opt;

@@ -17,7 +17,16 @@ for scene in impact-c1400 impact-c700; do
     d="$r/$scene"
     header "$d/very_short.csv" "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s"
     header "$d/wall_agreement.csv" "c0,pair,window,rms_rel,peak_rel"
-    header "$d/short_term.csv" "solver,c0,st,peak_pa,peak_abs_pa,y_m,ct_s,status"
+    header "$d/short_term.csv" "solver,c0,st,peak_pa,peak_abs_pa,y_m,mean_pa,repro_rel,ct_s,status"
+    header "$d/runup.csv" "t,sph_m,foam_m"
+    header "$d/cavitation.csv" "t,sph_m2,foam_m2"
+    # Both solvers reach the short term: a peak, a mean and a repro_rel at each ST
+    for s in sph foam; do
+        n=$(awk -F, -v s="$s" '$1 == s && $4 != "" && $7 != "" && $8 != "" { n++ } END { print n + 0 }' "$d/short_term.csv")
+        [ "$n" -eq 2 ] || fail "$d/short_term.csv: $n complete short-term rows for $s, expected 2"
+    done
+    # Run-up at the end for both solvers, above the still-water level
+    tail -n 1 "$d/runup.csv" | awk -F, '{ exit !($2 > 0.5 && $3 > 0.5) }' || fail "$d/runup.csv: no run-up above h0 at the end"
     header "$d/long_term.csv" "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status"
     for s in sph foam acoustic; do
         head -n 1 "$d/wall_pressure_$s.csv" | grep -q '^t,y=' || fail "$d/wall_pressure_$s.csv: no t,y=... header"
@@ -27,7 +36,7 @@ for scene in impact-c1400 impact-c700; do
         n=$(awk -F, -v s="$s" '$1 == s && $4 + 0 > 0 && $5 + 0 > 0 && $6 != "" { n++ } END { print n + 0 }' "$d/very_short.csv")
         [ "$n" -ge 2 ] || fail "$d/very_short.csv: $n complete rows for $s"
     done
-    for png in wall_pressure field_peak field_0.0003 field_0.0005; do
+    for png in wall_pressure field_peak field_0.0003 field_0.0005 field_0.009 field_0.01 short_term; do
         f="$d/figures/$png.png"
         [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$f is not a PNG"
         [ "$(stat -c %s "$f")" -gt 10000 ] || fail "$f is nearly empty"
