@@ -104,6 +104,9 @@ struct Tolerances {
     std::optional<double> rms, peak;
   };
   std::vector<Pair> wall_agreement;  ///< [wall_agreement.<window>] <pair> = { rms, peak }
+  /// [short_term] impulse, runup, mean (SPH against OpenFOAM, relative) and
+  /// mass (OpenFOAM's water-mass drift, relative)
+  std::vector<std::pair<std::string, double>> short_term;
 };
 
 Tolerances read_tolerances(const fs::path& file) {
@@ -120,8 +123,8 @@ Tolerances read_tolerances(const fs::path& file) {
   }
   for (auto&& [k, v] : tol) {
     const std::string key(k.str());
-    if (key != "very_short" && key != "wall_agreement")
-      throw ReadError(tf + ": unknown table [" + key + "] (known: very_short, wall_agreement)");
+    if (key != "very_short" && key != "wall_agreement" && key != "short_term")
+      throw ReadError(tf + ": unknown table [" + key + "] (known: very_short, wall_agreement, short_term)");
     if (!v.is_table()) throw ReadError(tf + ": " + key + " = " + shown(v) + ": must be a table [" + key + "]");
   }
   if (tol.empty())
@@ -177,6 +180,16 @@ Tolerances read_tolerances(const fs::path& file) {
         t.wall_agreement.push_back(std::move(tp));
       }
     }
+  }
+  if (const toml::table* st = tol["short_term"].as_table()) {
+    const std::string w = tf + ": [short_term] ";
+    for (auto&& [key, node] : *st) {
+      const std::string k(key.str());
+      if (k != "impulse" && k != "runup" && k != "mean" && k != "mass")
+        throw ReadError(w + k + ": unknown key (allowed: impulse, runup, mean, mass)");
+      t.short_term.emplace_back(k, limit(node, w + k));
+    }
+    if (t.short_term.empty()) throw ReadError(tf + ": [short_term]: no tolerance (expected impulse, runup, mean, mass)");
   }
   return t;
 }
@@ -252,6 +265,56 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
           }
         }
         if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);
+      }
+    }
+    for (const auto& [k, lim] : tol.short_term) {
+      auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+      if (k == "impulse") {  // the bed probe (first row), over the longest window
+        const Csv c = read_csv(dir / "wall_impulse.csv");
+        double win = -1., a = std::nan(""), b = std::nan(""), y = std::nan("");
+        for (const auto& r : c.rows) {
+          const double yr = c.number(r, "y"), wr = c.number(r, "window_s");
+          if (!std::isfinite(yr)) continue;
+          if (!std::isfinite(y)) y = yr;
+          if (yr == y && wr > win) {
+            win = wr;
+            a = c.number(r, "sph_pas");
+            b = c.number(r, "foam_pas");
+          }
+        }
+        char d[128];
+        std::snprintf(d, sizeof d, "bed-probe impulse (y = %g m) over 0-%g s: |I_sph - I_foam| / |I_foam|", y, win);
+        record(fmt_row(dir, "wall_impulse.csv", d), rel(a, b), lim);
+      } else if (k == "runup") {
+        const Csv c = read_csv(dir / "runup.csv");
+        if (c.rows.empty()) throw ReadError(c.source + ": no rows");
+        const auto& r = c.rows.back();
+        char d[128];
+        std::snprintf(d, sizeof d, "run-up at t = %g s: |sph - foam| / foam", c.number(r, "t"));
+        record(fmt_row(dir, "runup.csv", d), rel(c.number(r, "sph_m"), c.number(r, "foam_m")), lim);
+      } else if (k == "mean") {
+        const Csv c = read_csv(dir / "short_term.csv");
+        std::map<double, std::pair<double, double>> m;  // st -> (sph, foam)
+        for (const auto& r : c.rows) {
+          const std::string& sv = r[c.col("solver")];
+          if (sv != "sph" && sv != "foam") continue;
+          auto& e = m.try_emplace(c.number(r, "st"), std::nan(""), std::nan("")).first->second;
+          (sv == "sph" ? e.first : e.second) = c.number(r, "mean_pa");
+        }
+        if (m.empty()) record(fmt_row(dir, "short_term.csv", "no short-term rows"), std::nan(""), lim);
+        else {
+          char d[128];
+          std::snprintf(d, sizeof d, "mean wall pressure near the still-water level: |sph - foam| / |foam|");
+          record(fmt_row(dir, "short_term.csv", d), rel(m.rbegin()->second.first, m.rbegin()->second.second), lim);
+        }
+      } else {  // mass
+        const Csv c = read_csv(dir / "series_foam.csv");
+        if (c.rows.size() < 2) throw ReadError(c.source + ": fewer than two rows");
+        const double m0 = c.number(c.rows.front(), "water_mass"), m1 = c.number(c.rows.back(), "water_mass");
+        char d[128];
+        std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against t = 0: relative change",
+                      c.number(c.rows.back(), "t"));
+        record(fmt_row(dir, "series_foam.csv", d), rel(m1, m0), lim);
       }
     }
   }
