@@ -53,7 +53,8 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   c.water_rho0 = s.fluid.rho0 - c.p_amb / (s.fluid.c0 * s.fluid.c0);
   c.probe_every = std::max(1L, static_cast<long>(std::floor(s.probes.interval / c.dt + 1e-9)));
   // Twenty writes of p and alpha.water over the run, at whole probe intervals.
-  c.field_every = std::max(c.probe_every, c.probe_every * std::lround(c.n_steps / (20. * c.probe_every)));
+  c.field_every = std::max(c.probe_every, c.probe_every * std::lround(static_cast<double>(c.n_steps) /
+                                                                     (20. * static_cast<double>(c.probe_every))));
   for (double t : s.run.snapshot_times) {
     const long k = std::lround(t / c.dt);
     if (k < 1 || k > c.n_steps) continue;

@@ -217,9 +217,14 @@ void Solver::shift(Real dt) {
   pairs_ += pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::fluid) continue;
+    // Only particles in tension: the tensile instability lives there, and the
+    // compression of the impact front is left as the scheme makes it.
+    if (P_.kind[i] != Kind::fluid || P_.p[i] >= 0.) continue;
     Real dx, dy;
     shifting_.shift(sums[i], dt, dx, dy);
+    // the density at the new position, to first order
+    const Real drho = dx * sums[i].rx + dy * sums[i].ry;
+    P_.log_rho[i] += std::log1p(drho / P_.rho[i]);
     P_.x[i] += dx;
     P_.y[i] = opt_.periodic.y ? opt_.periodic.wrap_once(P_.y[i] + dy) : P_.y[i] + dy;
   }

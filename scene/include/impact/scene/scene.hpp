@@ -65,8 +65,8 @@ struct Physics {
   /// p_atm gauge (SPH: the EOS and the wall's extrapolated pressure are
   /// clamped; OpenFOAM: pMin = p_vapour absolute).
   bool pressure_floor = false;
-  /// SPH particle shifting (Sun et al. 2017): particles nudged down their
-  /// concentration gradient each step, against the clumping of tension.
+  /// SPH particle shifting (Sun et al. 2017): particles in tension nudged
+  /// down their concentration gradient each step, against clumping.
   bool shifting = false;
 };
 

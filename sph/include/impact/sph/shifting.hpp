@@ -1,7 +1,9 @@
 /// \file shifting.hpp
 /// \brief Particle shifting of the delta-plus SPH of Sun, Colagrossi, Marrone,
 ///        Antuono & Zhang (2017, CMAME 315), eq. (20) with its anti-clumping
-///        weight: after each step a fluid particle moves by
+///        weight: after each step a fluid particle in tension (p < 0, where
+///        the tensile instability clumps particles; the solver leaves the
+///        compressed impact front as the scheme makes it) moves by
 ///
 ///          dr_a = -4 h U dt sum_b [1 + R (W_ab / W(d0))^n] V_b grad_a W_ab,
 ///
@@ -11,10 +13,15 @@
 ///        nothing is pushed into it. Where the particle's neighbourhood is
 ///        open (div r = -sum_b V_b r_ab . grad_a W_ab below `surface_divr`;
 ///        2 inside the fluid in 2D) the particle sits at a free surface and is
-///        not shifted, so the surface does not diffuse outwards.
+///        not shifted; below `near_surface_divr` it is shifted along the
+///        surface only (the part along n = -sum_b V_b grad_a W_ab / |...| is
+///        removed), so that the surface neither diffuses outwards nor crowds.
 ///
-///        Positions only: density, velocity and pressure are carried as they
-///        are (the shift is a small fraction of d0 per step).
+///        The density follows the move to first order (Lind et al. 2012):
+///        rho_a += dr_a . grad rho_a, grad rho_a = sum_b V_b (rho_b - rho_a)
+///        grad_a W_ab, so that a physical density gradient (a compression
+///        front) is not smeared by the shift. Velocity and pressure are
+///        carried as they are (the shift is a small fraction of d0 per step).
 #pragma once
 
 #include <algorithm>
@@ -29,9 +36,11 @@
 namespace impact::sph {
 
 /// \brief The sums of the shift of one particle.
-struct alignas(32) ShiftSum {
-  Real gx = 0., gy = 0.;  ///< sum_b [1 + R (W/W(d0))^n] V_b grad_a W_ab [1/m]
-  Real divr = 0.;         ///< -sum_b V_b r_ab . grad_a W_ab [-]
+struct alignas(64) ShiftSum {
+  Real gx = 0., gy = 0.;    ///< sum_b [1 + R (W/W(d0))^n] V_b grad_a W_ab [1/m]
+  Real nx = 0., ny = 0.;    ///< sum_b V_b grad_a W_ab [1/m] (minus the surface normal)
+  Real rx = 0., ry = 0.;    ///< sum_b V_b (rho_b - rho_a) grad_a W_ab [kg/m4]
+  Real divr = 0.;           ///< -sum_b V_b r_ab . grad_a W_ab [-]
 };
 
 /// \brief The shifting term: its constants and the pair visitor of its sums.
@@ -40,6 +49,7 @@ struct ParticleShifting {
   Real inv_w_d0;       ///< 1 / W(d0)
   Real R = 0.2;        ///< anti-clumping strength
   Real surface_divr = 1.5;  ///< div r below this: a free-surface particle, not shifted
+  Real near_surface_divr = 1.9;  ///< div r below this: near a free surface, shifted along it only
   Real max_step;       ///< largest shift per step [m]
 
   /// The pair visitor (`PairList::for_each_pair`) summing into `out` (zeroed beforehand).
@@ -49,10 +59,10 @@ struct ParticleShifting {
         : s_(s), sides_(sides), W_(W), out_(out) {}
 
     struct Acc {
-      Real vol;
+      Real vol, rho;
       ShiftSum sum;
     };
-    [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {sides_[i].vol, {}}; }
+    [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {sides_[i].vol, sides_[i].rho, {}}; }
 
     void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
       if (r2 == 0.) return;
@@ -61,13 +71,21 @@ struct ParticleShifting {
       const Real w = W_.W(r) * s_.inv_w_d0;
       const Real w2 = w * w;
       const Real f = (1. + s_.R * w2 * w2) * F;
-      const Real vb = sides_[j].vol;
+      const Real vb = sides_[j].vol, drho = sides_[j].rho - acc.rho;
       acc.sum.gx += vb * f * rx;
       acc.sum.gy += vb * f * ry;
+      acc.sum.nx += vb * F * rx;
+      acc.sum.ny += vb * F * ry;
+      acc.sum.rx += vb * drho * F * rx;
+      acc.sum.ry += vb * drho * F * ry;
       acc.sum.divr -= vb * r2 * F;
       ShiftSum& o = out_[j];  // grad_b W_ba = -r_ab F
       o.gx -= acc.vol * f * rx;
       o.gy -= acc.vol * f * ry;
+      o.nx -= acc.vol * F * rx;
+      o.ny -= acc.vol * F * ry;
+      o.rx += acc.vol * drho * F * rx;  // (rho_a - rho_b) (-r_ab F)
+      o.ry += acc.vol * drho * F * ry;
       o.divr -= acc.vol * r2 * F;
     }
 
@@ -75,6 +93,10 @@ struct ParticleShifting {
       ShiftSum& o = out_[i];
       o.gx += acc.sum.gx;
       o.gy += acc.sum.gy;
+      o.nx += acc.sum.nx;
+      o.ny += acc.sum.ny;
+      o.rx += acc.sum.rx;
+      o.ry += acc.sum.ry;
       o.divr += acc.sum.divr;
     }
 
@@ -91,6 +113,14 @@ struct ParticleShifting {
     if (s.divr < surface_divr) return;
     dx = -coeff * dt * s.gx;
     dy = -coeff * dt * s.gy;
+    if (s.divr < near_surface_divr) {
+      const Real n2 = s.nx * s.nx + s.ny * s.ny;
+      if (n2 > 0.) {
+        const Real along = (dx * s.nx + dy * s.ny) / n2;
+        dx -= along * s.nx;
+        dy -= along * s.ny;
+      }
+    }
     const Real d2 = dx * dx + dy * dy;
     if (d2 > max_step * max_step) {
       const Real k = max_step / std::sqrt(d2);

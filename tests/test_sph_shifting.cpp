@@ -1,0 +1,149 @@
+/// \file test_sph_shifting.cpp
+/// \brief The particle-shifting term against hand-built configurations,
+///        every pair summed by brute force: a regular lattice is left where
+///        it is, a particle pushed towards a neighbour is moved back away from
+///        it, a free-surface particle is not moved, a near-surface one only
+///        along the surface, and a uniform density gradient is carried with
+///        the move to first order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "impact/sph/kernel.hpp"
+#include "impact/sph/shifting.hpp"
+#include "impact/sph/terms.hpp"
+
+using namespace impact::sph;
+
+namespace {
+
+constexpr Real d0 = 0.01, h = 1.3 * d0, rho0 = 1000.;
+
+struct Cloud {
+  std::vector<Real> x, y;
+  std::vector<PairSide> sides;
+  void add(Real px, Real py, Real rho = rho0) {
+    x.push_back(px);
+    y.push_back(py);
+    PairSide s{};
+    s.rho = rho;
+    s.inv_rho = 1. / rho;
+    s.mass = rho0 * d0 * d0;
+    s.vol = s.mass / rho;
+    sides.push_back(s);
+  }
+};
+
+/// A square lattice of n x n particles at d0, lower-left corner at the origin.
+Cloud lattice(int n, Real (*rho)(Real, Real) = nullptr) {
+  Cloud c;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Real px = i * d0, py = j * d0;
+      c.add(px, py, rho ? rho(px, py) : rho0);
+    }
+  return c;
+}
+
+ParticleShifting term() {
+  const CubicSpline W(h);
+  ParticleShifting s;
+  s.coeff = 4. * h * 10.;  // U = 10 m/s
+  s.inv_w_d0 = 1. / W.W(d0);
+  s.max_step = 0.05 * h;
+  return s;
+}
+
+/// Every pair once, by brute force, through the term's visitor.
+std::vector<ShiftSum> sums(const Cloud& c, const ParticleShifting& s) {
+  const CubicSpline W(h);
+  std::vector<ShiftSum> out(c.x.size());
+  const ParticleShifting::Visitor v(s, c.sides.data(), W, out.data());
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    auto a = v.begin(static_cast<std::int32_t>(i));
+    for (std::size_t j = i + 1; j < c.x.size(); ++j) {
+      const Real rx = c.x[i] - c.x[j], ry = c.y[i] - c.y[j], r2 = rx * rx + ry * ry;
+      if (r2 < W.support() * W.support()) v.pair(a, static_cast<std::int32_t>(j), rx, ry, r2);
+    }
+    v.end(static_cast<std::int32_t>(i), a);
+  }
+  return out;
+}
+
+std::size_t index(int n, int i, int j) { return static_cast<std::size_t>(i * n + j); }
+
+}  // namespace
+
+TEST(Shifting, RegularLatticeStaysPutAndReadsFullInside) {
+  const int n = 11;
+  const Cloud c = lattice(n);
+  const auto s = term();
+  const auto S = sums(c, s);
+  const ShiftSum& mid = S[index(n, 5, 5)];
+  EXPECT_NEAR(mid.divr, 2., 0.05);  // div r = 2 inside a 2D fluid
+  Real dx, dy;
+  s.shift(mid, 1e-6, dx, dy);
+  EXPECT_LT(std::hypot(dx, dy), 1e-12 * d0);
+  // a corner of the block is a free surface: no shift at all
+  EXPECT_LT(S[index(n, 0, 0)].divr, s.surface_divr);
+  s.shift(S[index(n, 0, 0)], 1e-6, dx, dy);
+  EXPECT_EQ(dx, 0.);
+  EXPECT_EQ(dy, 0.);
+}
+
+TEST(Shifting, ParticlePushedTowardsANeighbourIsMovedBack) {
+  const int n = 11;
+  Cloud c = lattice(n);
+  const std::size_t k = index(n, 5, 5);
+  c.x[k] += 0.3 * d0;  // towards its neighbour at (6, 5)
+  const auto s = term();
+  const auto S = sums(c, s);
+  Real dx, dy;
+  s.shift(S[k], 1e-6, dx, dy);
+  EXPECT_LT(dx, 0.) << "moved back towards its lattice site";
+  EXPECT_LT(std::abs(dy), 1e-9 * std::abs(dx));
+  // the neighbour it crowds is pushed the other way
+  s.shift(S[index(n, 6, 5)], 1e-6, dx, dy);
+  EXPECT_GT(dx, 0.);
+}
+
+TEST(Shifting, NearTheSurfaceOnlyAlongIt) {
+  const int n = 11;
+  const auto s = term();
+  // div r across the top rows of a lattice: the surface row is a free
+  // surface; one row below, the kernel (2h = 2.6 d0) still misses a little
+  // of the fluid above, two rows below it is inside
+  const auto S0 = sums(lattice(n), s);
+  std::printf("div r: surface %.3f, 1 d0 below %.3f, 2 d0 below %.3f; next to a corner %.3f\n",
+              S0[index(n, 5, n - 1)].divr, S0[index(n, 5, n - 2)].divr, S0[index(n, 5, n - 3)].divr,
+              S0[index(n, 1, n - 2)].divr);
+  EXPECT_LT(S0[index(n, 5, n - 1)].divr, s.surface_divr);
+  EXPECT_GE(S0[index(n, 5, n - 3)].divr, s.near_surface_divr);
+  // one particle in from a corner of the block (open above and to the left):
+  // near the surface, so shifted along it only
+  Cloud c = lattice(n);
+  const std::size_t k = index(n, 1, n - 2);
+  c.x[k] += 0.2 * d0;
+  c.y[k] -= 0.1 * d0;
+  const auto S = sums(c, s);
+  ASSERT_GE(S[k].divr, s.surface_divr);
+  ASSERT_LT(S[k].divr, s.near_surface_divr);
+  Real dx, dy;
+  s.shift(S[k], 1e-6, dx, dy);
+  const Real nx = S[k].nx, ny = S[k].ny, nn = std::hypot(nx, ny);
+  EXPECT_NEAR((dx * nx + dy * ny) / nn, 0., 1e-12 * d0) << "nothing along the surface normal";
+  EXPECT_GT(std::hypot(dx, dy), 0.) << "but moved along the surface";
+}
+
+TEST(Shifting, DensityGradientIsReadToFirstOrder) {
+  const int n = 11;
+  // rho = rho0 (1 + 0.01 x / d0): grad rho = (10 rho0 / m) along x... per metre: 0.01 rho0 / d0
+  const Cloud c = lattice(n, [](Real px, Real) { return rho0 * (1. + 0.01 * px / d0); });
+  const auto S = sums(c, term());
+  const ShiftSum& mid = S[index(n, 5, 5)];
+  const Real want = 0.01 * rho0 / d0;
+  EXPECT_NEAR(mid.rx, want, 0.05 * want);
+  EXPECT_NEAR(mid.ry, 0., 1e-6 * want);
+}
