@@ -156,24 +156,31 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
       md << "\n";
     }
   }
-  md << "\nAfter the relief the acoustic series rings into tension at the bed. The SPH fluid has no "
-        "pressure floor and can follow it; the OpenFOAM water is clipped at pMin (absolute 1 kPa, gauge "
-        "-99 kPa), so where the series goes below that the \"all\" window holds the difference "
+  md << "\nAfter the relief the acoustic series rings into tension at the bed (-0.5 p_J by 1 ms). "
+        "Water cannot hold that: with `[physics] pressure_floor` both solvers stop at p_vapour - p_atm "
+        "(without it the SPH fluid follows the series while OpenFOAM still clips at an absolute 1 kPa), "
+        "so where the series goes below the floor the \"all\" window holds the difference "
         "(see the wall-pressure figures).\n\n";
 
   // Short and long term.
   md << "## Short term (ST = 0.009 and 0.010 s): the pressure spot near the still-water level\n\n"
-     << "| scene | solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | status |\n|---|---|---|---|---|---|---|\n";
+     << "| scene | solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | mean 6-10 ms [Pa] | v0 x 1.01 change | status |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   int short_run = 0;
   for (const auto& s : scenes)
     for (const auto& r : s.st.rows) {
       const std::string status = r[s.st.col("status")];
-      short_run += status == "ok";
+      short_run += status == "ok" || status == "not reproducible";
       md << "| " << s.name << " | " << short_name(r[s.st.col("solver")]) << " | " << r[s.st.col("st")] << " | "
          << f("%.4g", s.st.number(r, "peak_pa")) << " | " << f("%.4g", s.st.number(r, "peak_abs_pa")) << " | "
-         << f("%.3g", s.st.number(r, "y_m")) << " | " << status << " |\n";
+         << f("%.3g", s.st.number(r, "y_m")) << " | " << f("%.4g", s.st.number(r, "mean_pa")) << " | "
+         << (std::isfinite(s.st.number(r, "repro_rel")) ? f("%.1f %%", 100. * s.st.number(r, "repro_rel")) : "-")
+         << " | " << status << " |\n";
     }
-  md << "\n" << (short_run ? "Rows marked ok come from this suite's runs."
+  md << "\n" << (short_run ? "The suite's rows are the largest wall pressure over the probes within h0/4 of the "
+                             "still-water level; \"not reproducible\" where the run repeated with v0 x 1.01 moves "
+                             "it by more than 10 %. Run-up, the water at the cavitation floor and the 0-0.01 s "
+                             "impulse are in each scene's tables.md (runup.csv, cavitation.csv, wall_impulse.csv)."
                            : "No run reaches the short term yet: the rows above give the paper's values and say "
                              "where this suite's runs stop. The short-term scenes (with a pressure floor for "
                              "tension in both solvers) fill them.")

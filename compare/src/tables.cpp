@@ -40,25 +40,37 @@ std::string fmt(const char* f, double v) {
 
 /// Time integral of f - base over [0, T] by the trapezoidal rule; the stretch
 /// before the first sample is taken at the first sample's value, the last
-/// partial interval is interpolated. NaN when the series stops short of T.
+/// partial interval is interpolated, and a series whose last sample falls
+/// less than one sample interval short of T is held at its last value to T
+/// (a run's last sample may fall just short of its end time). NaN when the
+/// series stops further short of T.
 double impulse(const std::vector<double>& t, const std::vector<double>& f, double base, double T) {
-  if (t.empty() || t.back() < T * (1. - 1e-9)) return kNaN;
+  const double every = t.size() > 1 ? t[1] - t[0] : 0.;
+  if (t.empty() || t.back() < T - every * (1. + 1e-9) - 1e-12 * T) return kNaN;
   double I = (f[0] - base) * std::min(t[0], T);
   for (std::size_t i = 1; i < t.size() && t[i - 1] < T; ++i) {
     const double t1 = std::min(t[i], T);
     const double f1 = f[i - 1] + (f[i] - f[i - 1]) * (t1 - t[i - 1]) / (t[i] - t[i - 1]);
     I += 0.5 * (f[i - 1] + f1 - 2. * base) * (t1 - t[i - 1]);
   }
+  if (t.back() < T) I += (f.back() - base) * (T - t.back());
   return std::isfinite(I) ? I : kNaN;
 }
 
-/// The series at ts, taking the nearest end sample when ts lies within half
-/// a sample interval beyond it (a run's last sample may fall just short of
-/// its end time).
+/// Whether a run reaches time T: its last sample within one sample interval of it.
+bool reaches(const Record& r, double T) {
+  if (r.t.empty()) return false;
+  const double every = r.t.size() > 1 ? r.t[1] - r.t[0] : 0.;
+  return r.t.back() >= T - every * (1. + 1e-9) - 1e-12 * T;
+}
+
+/// The series at ts, taking the nearest end sample when ts lies within one
+/// sample interval beyond the last (a run's last sample may fall just short
+/// of its end time) or half of one before the first.
 double at_snapshot(const Record& r, const std::vector<double>& f, double ts) {
   if (r.t.size() < 2) return kNaN;
   const double half = 0.5 * (r.t[1] - r.t[0]);
-  if (ts > r.t.back() && ts <= r.t.back() + half) return f.back();
+  if (ts > r.t.back() && ts <= r.t.back() + 2. * half) return f.back();
   if (ts < r.t.front() && ts >= r.t.front() - half) return f.front();
   return at(r.t, f, ts);
 }
@@ -87,9 +99,11 @@ NearLevel near_level(const Record& r, double h0) {
   return n;
 }
 
-/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not reach t1).
+/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not
+/// reach t1, its last sample more than one sample interval short of it).
 double window_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
-  if (t.empty() || t.back() < t1 * (1. - 1e-9)) return kNaN;
+  const double every = t.size() > 1 ? t[1] - t[0] : 0.;
+  if (t.empty() || t.back() < t1 - every * (1. + 1e-9) - 1e-12 * t1) return kNaN;
   double sum = 0.;
   int n = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
@@ -100,12 +114,12 @@ double window_mean(const std::vector<double>& t, const std::vector<double>& f, d
   return n ? sum / n : kNaN;
 }
 
-/// A series of r at the times t (NaN outside r's run or where r lacks it).
+/// A series of r at the times t (NaN where r lacks it or beyond one sample
+/// interval past r's last sample, which is held to there).
 std::vector<double> resampled(const Record* r, const std::vector<double>& f, const std::vector<double>& t) {
   std::vector<double> out(t.size(), kNaN);
   if (!r || f.size() != r->t.size() || r->t.size() < 2) return out;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] <= r->t.back() * (1. + 1e-9)) out[i] = at(r->t, f, t[i]);
+  for (std::size_t i = 0; i < t.size(); ++i) out[i] = at_snapshot(*r, f, t[i]);
   return out;
 }
 
@@ -205,7 +219,7 @@ Tables make_tables(const Inputs& in) {
   // Over the short term, 0-0.01 s, where a run reaches it: each probe, and
   // the whole wall (force impulse per width against the depth integral of P).
   bool reach = false;
-  for (const Record* r : in.runs()) reach = reach || end_of(*r) >= kShortWindow * (1. - 1e-9);
+  for (const Record* r : in.runs()) reach = reach || reaches(*r, kShortWindow);
   if (reach) {
     for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
       const double y = s.probes.heights[k], base = s.hydrostatic(y);
@@ -239,7 +253,7 @@ Tables make_tables(const Inputs& in) {
   for (double st : kShortTerm) {
     for (const Record* r : in.runs()) {
       ShortTermRow row{r->solver, c0, st, {}, {}, {}, {}, {}, r->ct_s, ""};
-      if (end_of(*r) < st * (1. - 1e-6)) {
+      if (!reaches(*r, st)) {
         row.status = "not run (run ends at " + fmt("%.3g", end_of(*r)) + " s)";
         T.short_term.push_back(row);
         continue;
@@ -258,7 +272,7 @@ Tables make_tables(const Inputs& in) {
       if (!r->ct.empty()) row.ct_s = at_snapshot(*r, r->ct, st);
       row.status = "ok";
       if (const Record* rep = repro_of(r)) {
-        const double q = end_of(*rep) >= st * (1. - 1e-6) ? at_snapshot(*rep, near_level(*rep, G.h0).p, st) : kNaN;
+        const double q = reaches(*rep, st) ? at_snapshot(*rep, near_level(*rep, G.h0).p, st) : kNaN;
         if (std::isfinite(q)) {
           row.repro_rel = std::abs(q - p) / std::abs(p);
           if (*row.repro_rel > kReproLimit) row.status = "not reproducible";

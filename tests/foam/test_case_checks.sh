@@ -8,7 +8,7 @@ root=$1 here=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
-end=1e-3
+end=5e-3  # about 10 s of solver time: the 2 s watcher must stop it long before
 expect_stop() {  # name, pattern of the verdict, Allrun arguments...
     local name=$1 pattern=$2; shift 2
     "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/$name" --end $end "$@" > "$tmp/$name.out" 2>&1
@@ -24,7 +24,7 @@ expect_stop() {  # name, pattern of the verdict, Allrun arguments...
 }
 # The impact's field peak is about 1.1 p_J at the bed corner: a band of
 # 0.5 p_J is crossed within the first 3e-5 s. The watcher checks every 2 s,
-# so the solver must stop long before the end (about 5 s of run).
+# so the solver must stop long before the end.
 expect_stop pressure 'log\.compressibleInterFoam:[0-9]+: ST [0-9.e+-]+ s: pressure [0-9.e+]+ Pa above the limit 7100000 Pa' \
     --set checks.pressure_max=0.5
 # The flow Courant number is v0 dt/dx = 0.0021: a limit of 0.001 fails on the
