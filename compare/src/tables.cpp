@@ -220,7 +220,9 @@ Tables make_tables(const Inputs& in) {
   // the whole wall (force impulse per width against the depth integral of P).
   bool reach = false;
   for (const Record* r : in.runs()) reach = reach || reaches(*r, kShortWindow);
-  if (reach) {
+  // (not again where the window above already is 0-0.01 s, at c0 <= 800 m/s)
+  const bool again = std::abs(t_imp - kShortWindow) > s.probes.interval;
+  if (reach && again) {
     for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
       const double y = s.probes.heights[k], base = s.hydrostatic(y);
       ImpulseRow row{y, kShortWindow, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
@@ -229,6 +231,8 @@ Tables make_tables(const Inputs& in) {
       if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, kShortWindow);
       T.impulse.push_back(row);
     }
+  }
+  if (reach) {
     const int n = 400;  // the depth integral of P(y), Simpson's rule
     double P = 0.;
     for (int i = 0; i <= n; ++i) {
