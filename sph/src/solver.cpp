@@ -23,7 +23,7 @@ namespace {
 int threads_of(const scene::Scene& s) { return s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads(); }
 
 // The [physics] terms a pass includes, one bit each.
-enum TermBit : int { kViscosity = 1, kDiffusion = 2, kLennardJones = 4, kRiemann = 8 };
+enum TermBit : int { kViscosity = 1, kDiffusion = 2, kLennardJones = 4, kRiemann = 8, kShiftSums = 16 };
 
 /// The term when the scene asks for it, else `Off`.
 template <bool On, class T>
@@ -53,11 +53,12 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
   shifting_.max_step = 0.05 * h;
 
-  static constexpr auto table = pass_table(std::make_index_sequence<16>{});
+  static constexpr auto table = pass_table(std::make_index_sequence<32>{});
   const int mask = (s.physics.viscosity ? kViscosity : 0) | (s.physics.density_diffusion ? kDiffusion : 0) |
                    (s.physics.lennard_jones ? kLennardJones : 0) |
                    (s.sph.front == scene::Front::riemann ? kRiemann : 0);
   pass_ = table[static_cast<std::size_t>(mask)];
+  pass_shift_ = table[static_cast<std::size_t>(mask | (s.physics.shifting ? kShiftSums : 0))];
 
   const std::size_t n = P_.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -133,7 +134,10 @@ void Solver::refresh_state() {
 /// and the terms of `Mask`.
 template <int Mask>
 std::uint64_t Solver::pair_pass(Rates& out) {
-  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, r2min_.data(), Continuity{},
+  using Shift = std::conditional_t<(Mask & kShiftSums) != 0, ParticleShifting::Sums, NoShiftSums>;
+  Shift shift{};
+  if constexpr ((Mask & kShiftSums) != 0) shift = {&shifting_, &W_, shift_sums_.data()};
+  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, r2min_.data(), shift, Continuity{},
                        PressureGradient{},
                        term_if<(Mask & kDiffusion) != 0>(diffusion_),
                        term_if<(Mask & kViscosity) != 0>(viscosity_),
@@ -142,13 +146,15 @@ std::uint64_t Solver::pair_pass(Rates& out) {
   return pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
 }
 
-Real Solver::rates(Rates& out) {
+Real Solver::rates(Rates& out, bool shift_sums) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
+  const bool sums = shift_sums && scene_.physics.shifting;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     out[i] = Rate{};
+    if (sums) shift_sums_[static_cast<std::size_t>(i)] = ShiftSum{};
   }
-  pairs_ += (this->*pass_)(out);
+  pairs_ += (this->*(sums ? pass_shift_ : pass_))(out);
   const Real h = W_.h();
   const Real cdt = scene_.fluid.c0 * (1. + scene_.sph.xi / 4.);
   Real dt = std::numeric_limits<Real>::max();
@@ -209,12 +215,9 @@ void Solver::remove_escaped() {
 }
 
 void Solver::shift(Real dt) {
+  // The sums come from the corrector's rate pass (the predicted state).
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-  ShiftSum* sums = shift_sums_.data();
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) sums[i] = ShiftSum{};
-  const ParticleShifting::Visitor v(shifting_, sides_.data(), W_, sums);
-  pairs_ += pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
+  const ShiftSum* sums = shift_sums_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     // Only particles in tension: the tensile instability lives there, and the
@@ -260,7 +263,7 @@ Real Solver::step(Real t_target) {
   }
   integrator_.predict(P_, rates_, l.dt);
   refresh_state();
-  rates(predicted_);  // rates at the predicted state
+  rates(predicted_, true);  // rates at the predicted state (and the shifting's sums)
   integrator_.correct(P_, rates_, predicted_, l.dt);
   refresh_state();
   if (scene_.physics.shifting) shift(l.dt);

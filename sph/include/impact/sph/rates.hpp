@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "impact/sph/kernel.hpp"
+#include "impact/sph/shifting.hpp"
 #include "impact/sph/terms.hpp"
 #include "impact/sph/types.hpp"
 
@@ -27,31 +28,40 @@ struct alignas(32) Rate {
 /// \brief Rates of every particle, indexed like the particle arrays.
 using Rates = std::vector<Rate>;
 
+/// \brief What a rate pass also sums for the particle shifting: nothing.
+struct NoShiftSums {
+  struct Acc {};
+  void pair(Acc&, std::int32_t, const PairSide&, const PairSide&, Real, Real, Real, Real, Real) const noexcept {}
+  void end(std::int32_t, const Acc&) const noexcept {}
+};
+
 /// \brief The visitor of a pair loop (`CellList::for_each_pair`,
 ///        `PairList::for_each_pair`) that sums the terms `Terms...` of every
-///        pair into `Rates` (zeroed beforehand).
+///        pair into `Rates` (zeroed beforehand), and with `Shift` =
+///        `ParticleShifting::Sums` the shifting's sums of the same pairs.
 ///
 /// Pairs of two boundary particles (which the solver's pair list leaves out
 /// when boundary densities do not evolve) add to the boundary's density rate
 /// only; coincident particles (r = 0) have no direction and are skipped.
-template <class... Terms>
+template <class Shift, class... Terms>
 class RatesVisitor {
  public:
   /// `r2min[i]` receives the squared distance from particle i to the nearest
   /// particle among the pairs visited from i (for the checks).
   RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, Rates& out,
-               Real* r2min, const Terms&... terms)
-      : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), terms_(terms...) {}
+               Real* r2min, const Shift& shift, const Terms&... terms)
+      : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), shift_(shift), terms_(terms...) {}
 
   struct Acc {
     PairSide a;
     bool fluid;
     Rate sum;
     Real r2min;
+    typename Shift::Acc shift;
   };
 
   [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
-    return {sides_[i], kind_[i] == Kind::fluid, {}, std::numeric_limits<Real>::infinity()};
+    return {sides_[i], kind_[i] == Kind::fluid, {}, std::numeric_limits<Real>::infinity(), {}};
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
@@ -83,6 +93,7 @@ class RatesVisitor {
     o.ax -= cb * rx;
     o.ay -= cb * ry;
     o.zeta = std::max(o.zeta, z);
+    shift_.pair(acc.shift, j, acc.a, b, rx, ry, r2, g.r, g.F);
   }
 
   void end(std::int32_t i, const Acc& acc) const noexcept {
@@ -92,6 +103,7 @@ class RatesVisitor {
     o.ay += acc.sum.ay;
     o.zeta = std::max(o.zeta, acc.sum.zeta);
     r2min_[i] = acc.r2min;
+    shift_.end(i, acc.shift);
   }
 
  private:
@@ -100,6 +112,7 @@ class RatesVisitor {
   const CubicSpline& W_;
   Rate* out_;
   Real* r2min_;
+  Shift shift_;
   std::tuple<Terms...> terms_;
 };
 

@@ -43,7 +43,8 @@ struct alignas(64) ShiftSum {
   Real divr = 0.;           ///< -sum_b V_b r_ab . grad_a W_ab [-]
 };
 
-/// \brief The shifting term: its constants and the pair visitor of its sums.
+/// \brief The shifting term: its constants, what one pair adds to the sums,
+///        and a pair visitor of the sums alone.
 struct ParticleShifting {
   Real coeff;          ///< 4 h U [m2/s]
   Real inv_w_d0;       ///< 1 / W(d0)
@@ -52,45 +53,45 @@ struct ParticleShifting {
   Real near_surface_divr = 1.9;  ///< div r below this: near a free surface, shifted along it only
   Real max_step;       ///< largest shift per step [m]
 
-  /// The pair visitor (`PairList::for_each_pair`) summing into `out` (zeroed beforehand).
-  class Visitor {
-   public:
-    Visitor(const ParticleShifting& s, const PairSide* sides, const CubicSpline& W, ShiftSum* out)
-        : s_(s), sides_(sides), W_(W), out_(out) {}
+  /// What the pair {a, b} adds to a's sums (into sa) and to b's (into sb);
+  /// W, F the kernel and (dW/dr)/r at the pair's distance.
+  void add(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F, ShiftSum& sa,
+           ShiftSum& sb) const noexcept {
+    const Real w = W * inv_w_d0;
+    const Real w2 = w * w;
+    const Real f = (1. + R * w2 * w2) * F;
+    const Real drho = b.rho - a.rho;
+    sa.gx += b.vol * f * rx;  // grad_a W_ab = r_ab F
+    sa.gy += b.vol * f * ry;
+    sa.nx += b.vol * F * rx;
+    sa.ny += b.vol * F * ry;
+    sa.rx += b.vol * drho * F * rx;
+    sa.ry += b.vol * drho * F * ry;
+    sa.divr -= b.vol * r2 * F;
+    sb.gx -= a.vol * f * rx;  // grad_b W_ba = -r_ab F
+    sb.gy -= a.vol * f * ry;
+    sb.nx -= a.vol * F * rx;
+    sb.ny -= a.vol * F * ry;
+    sb.rx += a.vol * drho * F * rx;  // (rho_a - rho_b) (-r_ab F)
+    sb.ry += a.vol * drho * F * ry;
+    sb.divr -= a.vol * r2 * F;
+  }
 
+  /// The sums as a part of another pair visitor (`RatesVisitor`): per-particle
+  /// accumulation into `out` (zeroed beforehand).
+  struct Sums {
+    const ParticleShifting* term;
+    const CubicSpline* W;
+    ShiftSum* out;
     struct Acc {
-      Real vol, rho;
       ShiftSum sum;
     };
-    [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {sides_[i].vol, sides_[i].rho, {}}; }
-
-    void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
-      if (r2 == 0.) return;
-      const Real r = std::sqrt(r2);
-      const Real F = W_.F(r, 1. / r);  // grad_a W_ab = r_ab F
-      const Real w = W_.W(r) * s_.inv_w_d0;
-      const Real w2 = w * w;
-      const Real f = (1. + s_.R * w2 * w2) * F;
-      const Real vb = sides_[j].vol, drho = sides_[j].rho - acc.rho;
-      acc.sum.gx += vb * f * rx;
-      acc.sum.gy += vb * f * ry;
-      acc.sum.nx += vb * F * rx;
-      acc.sum.ny += vb * F * ry;
-      acc.sum.rx += vb * drho * F * rx;
-      acc.sum.ry += vb * drho * F * ry;
-      acc.sum.divr -= vb * r2 * F;
-      ShiftSum& o = out_[j];  // grad_b W_ba = -r_ab F
-      o.gx -= acc.vol * f * rx;
-      o.gy -= acc.vol * f * ry;
-      o.nx -= acc.vol * F * rx;
-      o.ny -= acc.vol * F * ry;
-      o.rx += acc.vol * drho * F * rx;  // (rho_a - rho_b) (-r_ab F)
-      o.ry += acc.vol * drho * F * ry;
-      o.divr -= acc.vol * r2 * F;
+    void pair(Acc& acc, std::int32_t j, const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real r,
+              Real F) const noexcept {
+      term->add(a, b, rx, ry, r2, W->W(r), F, acc.sum, out[j]);
     }
-
     void end(std::int32_t i, const Acc& acc) const noexcept {
-      ShiftSum& o = out_[i];
+      ShiftSum& o = out[i];
       o.gx += acc.sum.gx;
       o.gy += acc.sum.gy;
       o.nx += acc.sum.nx;
@@ -99,12 +100,31 @@ struct ParticleShifting {
       o.ry += acc.sum.ry;
       o.divr += acc.sum.divr;
     }
+  };
+
+  /// The pair visitor (`PairList::for_each_pair`) of the sums alone.
+  class Visitor {
+   public:
+    Visitor(const ParticleShifting& s, const PairSide* sides, const CubicSpline& W, ShiftSum* out)
+        : sums_{&s, &W, out}, sides_(sides), W_(W) {}
+
+    struct Acc {
+      PairSide a;
+      Sums::Acc acc;
+    };
+    [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {sides_[i], {}}; }
+
+    void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
+      if (r2 == 0.) return;
+      const Real r = std::sqrt(r2);
+      sums_.pair(acc.acc, j, acc.a, sides_[j], rx, ry, r2, r, W_.F(r, 1. / r));
+    }
+    void end(std::int32_t i, const Acc& acc) const noexcept { sums_.end(i, acc.acc); }
 
    private:
-    const ParticleShifting& s_;
+    Sums sums_;
     const PairSide* sides_;
     const CubicSpline& W_;
-    ShiftSum* out_;
   };
 
   /// The shift of a particle over a step dt from its sums (0 at a free surface).

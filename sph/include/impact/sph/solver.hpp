@@ -84,10 +84,12 @@ class Solver {
   void rebuild();         // cell list, arrays in cell order, pair list
   void remove_escaped();  // [checks] escape = "remove"
   void check() const;     // the [checks] of the state; throws Blowup
-  void shift(Real dt);    // [physics] shifting: move the fluid particles after a step
+  void shift(Real dt);    // [physics] shifting: move the fluid particles after a step (sums of the corrector's pass)
   [[noreturn]] void fail(std::size_t i, const std::string& what) const;
   [[nodiscard]] bool stale_after(Real dt) const;  // would the predictor take a particle past the skin?
-  Real rates(Rates& out);  // the rates of the current state; returns the eq. (7) step
+  // the rates of the current state; returns the eq. (7) step; with
+  // shift_sums (and [physics] shifting) also the shifting's sums
+  Real rates(Rates& out, bool shift_sums = false);
   template <int Mask>
   std::uint64_t pair_pass(Rates& out);
   template <std::size_t... I>
@@ -112,6 +114,7 @@ class Solver {
   Rates rates_;      // at step n
   Rates predicted_;  // at the predicted state
   PairPass pass_ = nullptr;
+  PairPass pass_shift_ = nullptr;  // the same terms and the shifting's sums
 
   // The terms with the scene's constants.
   DensityDiffusion diffusion_{};
