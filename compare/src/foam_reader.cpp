@@ -315,6 +315,25 @@ Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
   return s;
 }
 
+/// The y of each probe location of a probes file's header: "# Probe k (x y z)"
+/// for k = 0, 1, ...; checks that every row holds t and one value per probe.
+std::vector<double> probe_heights(const Table& t) {
+  std::vector<double> ys;
+  for (const auto& c : t.comments)
+    if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) && number(c[3]))
+      ys.push_back(*number(c[3]));
+  if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
+  check_width(t, 1 + ys.size());
+  return ys;
+}
+
+/// The columns of a probes file: t and every probe.
+std::vector<std::size_t> all_columns(std::size_t n_probes) {
+  std::vector<std::size_t> cols(1 + n_probes);
+  for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
+  return cols;
+}
+
 }  // namespace
 
 Record read_foam(const fs::path& case_dir) {
@@ -352,21 +371,11 @@ Record read_foam(const fs::path& case_dir) {
   const auto probes = series(
       pp, schema::wall_probes.name, schema::wall_probes.file,
       [&](const Table& t) {
-        std::vector<double> ys;
-        for (const auto& c : t.comments) {
-          if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) &&
-              number(c[3])) {
-            ys.push_back(*number(c[3]));
-          }
-        }
-        if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
+        const std::vector<double> ys = probe_heights(t);
         if (!r.heights.empty() && ys != r.heights)
           throw ReadError(t.file + ": other probe locations than the first file's");
         r.heights = ys;
-        check_width(t, 1 + ys.size());
-        std::vector<std::size_t> cols(1 + ys.size());
-        for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
-        return cols;
+        return all_columns(ys.size());
       },
       tol);
   check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, interval, end);
@@ -416,24 +425,17 @@ Record read_foam(const fs::path& case_dir) {
   std::vector<std::vector<double>> column;
   std::vector<double> column_y;
   std::vector<std::pair<double, double>> floor_area;  // (t, area)
+  const double cell = get(cs, schema::key::cell, cs_file);
   if (cs.contains(schema::key::fieldEvery)) {
     column = series(
         pp, schema::wall_column.name, schema::wall_column.file,
         [&](const Table& t) {
-          std::vector<double> ys;
-          for (const auto& c : t.comments)
-            if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) && number(c[3]))
-              ys.push_back(*number(c[3]));
-          if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
-          column_y = ys;
-          check_width(t, 1 + ys.size());
-          std::vector<std::size_t> cols(1 + ys.size());
-          for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = k;
-          return cols;
+          column_y = probe_heights(t);
+          return all_columns(column_y.size());
         },
         tol);
     check_covers(column, (pp / schema::wall_column.name).string(), interval, dt, interval, end);
-    const double pMin = get(cs, schema::key::pMin, cs_file), cell = get(cs, schema::key::cell, cs_file);
+    const double pMin = get(cs, schema::key::pMin, cs_file);
     const auto n_cells = static_cast<std::size_t>(get(cs, "nCells", cs_file));
     const double at_floor = pMin * (1. + 1e-6) + 1e-6;
     for (const auto& d : fs::directory_iterator(case_dir)) {
@@ -466,10 +468,10 @@ Record read_foam(const fs::path& case_dir) {
     r.water_mass.push_back(nearest(mass, t, dt, (pp / schema::water_mass.name).string())[1] / zThick);
     if (!column.empty()) {
       // the top of the highest cell of the wall's column that is water (alpha >= 0.5)
-      const auto& row = nearest(column, t, dt, (pp / schema::wall_column.name).string());
+      const auto& alpha = nearest(column, t, dt, (pp / schema::wall_column.name).string());
       double top = 0.;
       for (std::size_t k = 0; k < column_y.size(); ++k)
-        if (row[1 + k] >= 0.5) top = std::max(top, column_y[k] + 0.5 * get(cs, schema::key::cell, cs_file));
+        if (alpha[1 + k] >= 0.5) top = std::max(top, column_y[k] + 0.5 * cell);
       r.runup.push_back(top);
       // the area at the floor between the field writes (NaN outside them)
       double area = kNaN;
@@ -507,7 +509,7 @@ Record read_foam(const fs::path& case_dir) {
   const auto app = cd.find("application");
   char b[160];
   std::snprintf(b, sizeof b, "%s, cells %g m, dt %.3g s, %d rank%s",
-                app == cd.end() ? "OpenFOAM" : app->second.c_str(), get(cs, schema::key::cell, cs_file), dt,
+                app == cd.end() ? "OpenFOAM" : app->second.c_str(), cell, dt,
                 static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
   r.settings = b;
 

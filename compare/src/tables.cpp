@@ -208,30 +208,24 @@ Tables make_tables(const Inputs& in) {
   double t_imp = std::min(acoustic_validity(G.L, c0), s.run.end_time);
   for (const Record* r : in.runs()) t_imp = std::min(t_imp, end_of(*r));
   if (!in.acoustic.t.empty()) t_imp = std::min(t_imp, end_of(in.acoustic));
-  for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
-    const double y = s.probes.heights[k], base = s.hydrostatic(y);
-    ImpulseRow row{y, t_imp, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
-                   impulse(in.acoustic.t, in.acoustic.probe[k], base, t_imp), std::nullopt, std::nullopt};
-    if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, t_imp);
-    if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, t_imp);
-    T.impulse.push_back(row);
-  }
+  auto probe_impulses = [&](double window) {  // one row per probe height
+    for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
+      const double y = s.probes.heights[k], base = s.hydrostatic(y);
+      ImpulseRow row{y, window, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
+                     impulse(in.acoustic.t, in.acoustic.probe[k], base, window), std::nullopt, std::nullopt};
+      if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, window);
+      if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, window);
+      T.impulse.push_back(row);
+    }
+  };
+  probe_impulses(t_imp);
   // Over the short term, 0-0.01 s, where a run reaches it: each probe, and
   // the whole wall (force impulse per width against the depth integral of P).
   bool reach = false;
   for (const Record* r : in.runs()) reach = reach || reaches(*r, kShortWindow);
   // (not again where the window above already is 0-0.01 s, at c0 <= 800 m/s)
   const bool again = std::abs(t_imp - kShortWindow) > s.probes.interval;
-  if (reach && again) {
-    for (std::size_t k = 0; k < s.probes.heights.size(); ++k) {
-      const double y = s.probes.heights[k], base = s.hydrostatic(y);
-      ImpulseRow row{y, kShortWindow, pressure_impulse(y, G.h0, s.fluid.rho0, G.v0),
-                     impulse(in.acoustic.t, in.acoustic.probe[k], base, kShortWindow), std::nullopt, std::nullopt};
-      if (in.sph) row.sph = impulse(in.sph->t, in.sph->probe[k], base, kShortWindow);
-      if (in.foam) row.foam = impulse(in.foam->t, in.foam->probe[k], base, kShortWindow);
-      T.impulse.push_back(row);
-    }
-  }
+  if (reach && again) probe_impulses(kShortWindow);
   if (reach) {
     const int n = 400;  // the depth integral of P(y), Simpson's rule
     double P = 0.;
