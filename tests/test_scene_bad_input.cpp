@@ -24,6 +24,13 @@ std::string paper_text() {
   return os.str();
 }
 
+/// `s` with its first `from` replaced by `to`.
+std::string edit(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  if (p == std::string::npos) return "<< '" + from + "' not in the scene text >>";
+  return s.replace(p, from.size(), to);
+}
+
 /// The paper scene with its first `from` replaced by `to`.
 std::string edit(const std::string& from, const std::string& to) {
   std::string s = paper_text();
@@ -86,7 +93,12 @@ std::vector<Bad> table() {
       {"sampling longer than the run", edit("interval = 5.0e-6", "interval = 1.0"), "[probes] interval = 1: out of range"},
       {"cell too coarse", edit("cell      = 0.01", "cell = 0.3"), "[foam] cell = 0.3: out of range"},
       {"ramp too long", edit("wall_ramp_cells = 0", "wall_ramp_cells = 50"), "[foam] wall_ramp_cells = 50: out of range"},
-      {"reserved key that selects nothing", edit("inflow            = false", "inflow = true"), "[physics] inflow = true: not available"},
+      {"inflow on the paper's boundary", edit(edit("inflow            = false", "inflow = true"), "boundary  = \"adami\"", "boundary = \"paper\""),
+       "[physics] inflow = true: needs [sph] boundary = \"adami\""},
+      {"a floor in incompressible flow", edit("inflow            = false", "inflow = false\ncompressible = false"),
+       "[physics] pressure_floor = true with compressible = false"},
+      {"adaptive step in a compressible scene", edit("wall_ramp_cells = 0", "wall_ramp_cells = 0\ncourant = 0.5"), "[foam] courant: is interFoam's adaptive step"},
+      {"gauge behind the wall", edit("min_kernel_sum = 0.1", "min_kernel_sum = 0.1\ngauges = [5.0]"), "[probes] gauges = 5: out of range"},
       {"bad escape", p + "\n[checks]\nescape = \"ignore\"\n", "[checks] escape"},
       {"negative Courant limit", p + "\n[checks]\ncourant_max = -1\n", "[checks] courant_max = -1: out of range"},
       {"pressure limit nan", p + "\n[checks]\npressure_max = nan\n", "[checks] pressure_max = nan: out of range"},

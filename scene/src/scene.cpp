@@ -67,12 +67,21 @@ int Scene::boundary_layers() const noexcept {
   // fluid particle at d0/2 in front reaches 2h past it.
   return static_cast<int>(std::ceil(2. * sph.h_over_d0 - 1e-12));
 }
+int Scene::inflow_layers() const noexcept { return physics.inflow ? boundary_layers() : 0; }
 std::size_t Scene::sph_particle_count() const noexcept {
   const std::size_t nl = static_cast<std::size_t>(boundary_layers());
   const std::size_t nx = static_cast<std::size_t>(fluid_nx());
+  const std::size_t ny = static_cast<std::size_t>(fluid_ny());
+  const std::size_t nb = static_cast<std::size_t>(inflow_layers());
   const std::size_t wall = static_cast<std::size_t>(std::lround(geometry.height / sph.d0));
-  // Bed under the water and behind its back end, corner, wall up to the top.
-  return nx * static_cast<std::size_t>(fluid_ny()) + nl * (nx + nl) + nl * nl + nl * wall;
+  // Fluid, the inflow buffer, the bed under them and behind their back end,
+  // corner, wall up to the top.
+  return (nx + nb) * ny + nl * (nx + nb + nl) + nl * nl + nl * wall;
+}
+std::size_t Scene::sph_inflow_count() const noexcept {
+  if (!physics.inflow) return 0;
+  const double columns = geometry.v0 * run.end_time / sph.d0;
+  return static_cast<std::size_t>(std::ceil(columns) + 1.) * static_cast<std::size_t>(fluid_ny());
 }
 
 double Scene::sph_dt_estimate() const noexcept {
@@ -254,8 +263,15 @@ void validate(const Scene& s) {
     throw SceneError(w("foam", "wall_ramp_cells") + " = " + std::to_string(s.foam.wall_ramp_cells) +
                      ": out of range, allowed 0 to 20 cells");
   }
-  if (s.physics.inflow) {
-    throw SceneError(w("physics", "inflow") + " = true: not available yet (allowed: false)");
+  for (double x : s.probes.gauges) check_range(w("probes", "gauges"), x, 0., s.geometry.L);
+  check_range(w("foam", "courant"), s.foam.courant, 0., 5.);
+  if (s.physics.inflow && s.sph.boundary != Boundary::adami) {
+    throw SceneError(w("physics", "inflow") + " = true: needs [sph] boundary = \"adami\" (the buffer "
+                     "is fed by the Adami bed; the paper's boundary has no inflow)");
+  }
+  if (!s.physics.compressible && s.physics.pressure_floor) {
+    throw SceneError(w("physics", "pressure_floor") +
+                     " = true with compressible = false: an incompressible flow has no cavitation floor");
   }
 }
 
@@ -322,6 +338,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("density_diffusion", s.physics.density_diffusion);
     r.get("lennard_jones", s.physics.lennard_jones);
     r.get("inflow", s.physics.inflow);
+    r.get("compressible", s.physics.compressible);
     r.get("pressure_floor", s.physics.pressure_floor);
     r.get("shifting", s.physics.shifting);
     r.reject_unknown();
@@ -357,6 +374,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("interval", s.probes.interval);
     r.get("x_offset", s.probes.x_offset);
     r.get("min_kernel_sum", s.probes.min_kernel_sum);
+    r.get("gauges", s.probes.gauges);
     r.reject_unknown();
   }
   {
@@ -375,6 +393,9 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("cell", s.foam.cell);
     r.get("dt", s.foam.dt);
     r.get("wall_ramp_cells", s.foam.wall_ramp_cells);
+    if (r.get("courant", s.foam.courant) && s.physics.compressible)
+      r.fail("courant", "is interFoam's adaptive step; compressibleInterFoam runs at [foam] dt "
+                        "(set [physics] compressible = false for an adaptive step)");
     r.reject_unknown();
   }
   validate(s);

@@ -41,6 +41,8 @@ struct Record {
   std::vector<double> runup;                ///< highest wet point on the wall face [m] at t
   std::vector<double> area_at_floor;        ///< water area at p <= p_vapour - p_atm [m2/m] at t
   std::vector<double> pair_min;             ///< nearest particle pair [m] at t (SPH); empty for OpenFOAM
+  std::vector<double> gauge_x;              ///< x of the water-depth gauges [m] (the scene's [probes] gauges)
+  std::vector<std::vector<double>> gauge_depth;  ///< gauge_depth[k][i]: water depth at gauge_x[k], t[i] [m]
   std::vector<Snapshot> snapshots;
   std::vector<double> ct;                   ///< computing time from the run's start at t [s]; empty if not recorded
   double ct_s = 0.;                         ///< computing time of the whole run [s]

@@ -60,7 +60,16 @@ struct Physics {
   bool viscosity = false;
   bool density_diffusion = false;
   bool lennard_jones = false;
-  bool inflow = false;          ///< upstream supply of (h0, v0); reserved for long-term scenes
+  /// A steady supply at x = 0 of water of depth h0 and speed v0 (the open
+  /// channel of the long term). SPH: an inflow buffer behind x = 0;
+  /// OpenFOAM: an inlet patch with that depth and velocity.
+  bool inflow = false;
+  /// The water's compressibility is part of the physics (the acoustic very
+  /// short and short terms): OpenFOAM runs compressibleInterFoam and c0 is
+  /// the real sound speed. false: the flow is incompressible (the long term),
+  /// OpenFOAM runs interFoam, and the SPH's c0 is an artificial sound speed
+  /// whose Mach number and density variation each run reports.
+  bool compressible = true;
   /// Cavitation: no water pressure below the vapour pressure, p >= p_vapour -
   /// p_atm gauge (SPH: the EOS and the wall's extrapolated pressure are
   /// clamped; OpenFOAM: pMin = p_vapour absolute).
@@ -100,6 +109,9 @@ struct Probes {
   double interval = 1e-5;       ///< sampling interval [s]
   double x_offset = 0.;         ///< distance of the probes from the wall face into the water [m]
   double min_kernel_sum = 0.1;  ///< below this Shepard sum (sum W V) a probe reads as empty
+  /// x of the water-depth gauges [m], 0 < x < L (the reflected bore's
+  /// height and speed are read between them); may be empty.
+  std::vector<double> gauges;
 };
 
 /// What a particle leaving the domain box does to an SPH run.
@@ -131,6 +143,9 @@ struct Foam {
   /// velocity jump at the wall (a 1.23 p_J start-up spike at 0.01 m cells);
   /// a 3-cell ramp removes it at the cost of 1.5 cells of the layer's momentum.
   int wall_ramp_cells = 0;
+  /// interFoam's adaptive step: maxCo = maxAlphaCo = this (only in scenes
+  /// with [physics] compressible = false, where the step is adaptive).
+  double courant = 0.5;
 };
 
 /// \brief A validated scene. Built only through `load` or `parse`.
@@ -169,8 +184,14 @@ struct Scene {
   [[nodiscard]] int fluid_ny() const noexcept;
   /// Boundary layers needed to fill the kernel support 2h.
   [[nodiscard]] int boundary_layers() const noexcept;
-  /// Particles of the impact set-up, fluid and boundary (bed, corner, wall up to height).
+  /// Columns of the SPH inflow buffer behind x = 0 (the kernel support), 0
+  /// without [physics] inflow.
+  [[nodiscard]] int inflow_layers() const noexcept;
+  /// Particles of the impact set-up, fluid and boundary (bed, corner, wall up
+  /// to height, the inflow buffer).
   [[nodiscard]] std::size_t sph_particle_count() const noexcept;
+  /// Particles the inflow brings in over the whole run (0 without inflow).
+  [[nodiscard]] std::size_t sph_inflow_count() const noexcept;
   /// The SPH domain box a fluid particle must stay in: -L <= x <= L + t and
   /// -t <= y <= 2 height, t the boundary thickness (boundary_layers() d0).
   struct Box {
