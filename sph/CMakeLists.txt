@@ -11,6 +11,7 @@ add_library(impact_sph
   src/observables.cpp
   src/checks.cpp
   src/geometry.cpp
+  src/inflow.cpp
   src/run.cpp)
 add_library(impact::sph ALIAS impact_sph)
 target_include_directories(impact_sph PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)

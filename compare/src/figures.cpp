@@ -85,11 +85,126 @@ const char* colour(const std::string& solver) {
   return solver == "sph" ? "#1f77b4" : solver == "foam" ? "#d62728" : "#333333";
 }
 
+/// The long term's figures: wall force, run-up and the gauge depth against
+/// time, the SPH energy budget, and the flow (water speed) at each snapshot
+/// time, the solvers side by side.
+std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const fs::path& dir) {
+  const scene::Scene& s = in.scene;
+  const fs::path fig = dir / "figures", data = fig / "data";
+  fs::create_directories(data);
+  std::vector<fs::path> out;
+  const std::string head = "set terminal pngcairo size 1200,900 font 'Sans,11'\n";
+  const std::string title = s.name + ": Fr = " + g(std::round(100. * s.froude()) / 100.) + ", inflow " +
+                            g(s.geometry.h0) + " m at " + g(s.geometry.v0) + " m/s";
+  const Bore b = reflected_bore(s.geometry.h0, s.geometry.v0, s.fluid.g, s.fluid.rho0);
+  auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
+  for (const Record* r : in.runs()) {
+    std::ostringstream d;
+    d << "# t[s] wall force [kN/m], run-up [m], depth at the gauges [m]\n";
+    for (std::size_t i = 0; i < r->t.size(); ++i) {
+      d << g(r->t[i]) << " " << v(r->wall_force[i] / 1e3) << " " << v(i < r->runup.size() ? r->runup[i] : NAN);
+      for (const auto& gd : r->gauge_depth) d << " " << v(gd[i]);
+      d << "\n";
+    }
+    write_file(data / ("long_term_" + r->solver + ".dat"), d.str());
+  }
+  if (!in.runs().empty()) {
+    std::ostringstream gp;
+    gp << head << "set output 'long_term.png'\nset multiplot layout 3,1 title '" << title << "'\n"
+       << "set grid\nset xrange [0:" << g(s.run.end_time) << "]\nset key top left\nset datafile missing 'NaN'\n"
+       << "set ylabel 'wall force [kN/m]'\nplot " << g(b.wall_force / 1e3)
+       << " w l dt 2 lc rgb '#000000' t 'rho_0 g h_1^2/2 (bore theory)'";
+    for (const Record* r : in.runs())
+      gp << ", 'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '"
+         << short_name(r->solver) << "'";
+    gp << "\nset ylabel 'run-up on the wall [m]'\nplot ";
+    for (std::size_t k = 0; k < in.runs().size(); ++k) {
+      const Record* r = in.runs()[k];
+      gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << colour(r->solver)
+         << "' t '" << short_name(r->solver) << "'";
+    }
+    gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot " << g(b.h1)
+       << " w l dt 2 lc rgb '#000000' t 'h_1 (bore theory)'";
+    for (const Record* r : in.runs())
+      for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k)
+        gp << ", 'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
+           << " lc rgb '" << colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
+    gp << "\nunset multiplot\n";
+    write_file(fig / "long_term.gp", gp.str());
+    run_gnuplot(fig / "long_term.gp");
+    out.push_back(fig / "long_term.png");
+  }
+  if (const auto& E = t.energy) {
+    std::ostringstream d;
+    d << "# t[s] E = kinetic + potential + elastic, inflow, removed, dissipated [kJ/m]\n";
+    for (std::size_t i = 0; i < E->t.size(); ++i)
+      d << g(E->t[i]) << " " << g((E->kinetic[i] + E->potential[i] + E->elastic[i]) / 1e3) << " " << g(E->inflow[i] / 1e3)
+        << " " << g(E->removed[i] / 1e3) << " " << g(E->dissipated[i] / 1e3) << "\n";
+    write_file(data / "energy.dat", d.str());
+    std::ostringstream gp;
+    gp << head << "set output 'energy.png'\nset multiplot layout 2,1 title '" << title << ": SPH energy budget'\n"
+       << "set grid\nset xrange [0:" << g(s.run.end_time) << "]\nset key top left\nset ylabel 'energy [kJ/m]'\n"
+       << "plot 'data/energy.dat' u 1:($2-$2[0]) w l lw 2 t 'E(t) - E(0)', '' u 1:3 w l lw 2 t 'brought in by the inflow', "
+          "'' u 1:4 w l lw 2 t 'taken out'\n"
+       << "set xlabel 't [s]'\nset ylabel 'dissipated [kJ/m]'\nplot 'data/energy.dat' u 1:5 w l lw 2 t 'E(0) + in - out - E(t)'";
+    if (E->jump_rate > 0.) gp << ", " << g(E->jump_rate / 1e3) << " * x w l dt 2 lc rgb '#000000' t 'the bore theory''s loss (from t = 0)'";
+    gp << "\nunset multiplot\n";
+    // gnuplot has no $2[0]: the first value is written into the script instead
+    std::string script = gp.str();
+    const std::string first = g((E->kinetic[0] + E->potential[0] + E->elastic[0]) / 1e3);
+    for (std::size_t p; (p = script.find("$2[0]")) != std::string::npos;) script.replace(p, 5, first);
+    write_file(fig / "energy.gp", script);
+    run_gnuplot(fig / "energy.gp");
+    out.push_back(fig / "energy.png");
+  }
+  // The flow at each snapshot time: water coloured by its speed.
+  for (double st : s.run.snapshot_times) {
+    struct Panel { const Record* r; double d; };
+    std::vector<Panel> panels;
+    double top = s.geometry.h0;
+    for (const Record* r : in.runs()) {
+      const double tol = r->t.size() > 1 ? 0.5 * (r->t[1] - r->t[0]) : 1e-9;
+      const Snapshot* sn = snapshot_at(*r, st, tol);
+      if (!sn || sn->u.size() != sn->x.size()) continue;
+      std::ostringstream o;
+      o << "# x[m] y[m] |v|[m/s]\n";
+      for (std::size_t i = 0; i < sn->x.size(); ++i) {
+        if (sn->type[i] != 0) continue;
+        top = std::max(top, sn->y[i]);
+        o << g(sn->x[i]) << " " << g(sn->y[i]) << " " << g(std::hypot(sn->u[i], sn->v[i])) << "\n";
+      }
+      write_file(data / ("flow_" + r->solver + "_" + g(st) + ".dat"), o.str());
+      panels.push_back({r, r->solver == "sph" ? s.sph.d0 : s.foam.cell});
+    }
+    if (panels.empty()) continue;
+    const double ytop = std::min(s.geometry.height, 1.1 * top);
+    const std::string png = "flow_" + g(st) + ".png";
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 1400," << 420 * panels.size() << " font 'Sans,11'\nset output '" << png << "'\n"
+       << "set multiplot layout " << panels.size() << ",1 title '" << title << ": the flow at ST = " << g(st) << " s'\n"
+       << "set xrange [0:" << g(s.geometry.L) << "]\nset yrange [0:" << g(ytop) << "]\n"
+       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset cblabel '|v| [m/s]'\n"
+       << "set cbrange [0:" << g(2.5 * std::max(s.geometry.v0, std::sqrt(s.fluid.g * s.geometry.h0))) << "]\n"
+       << "set palette rgb 33,13,10\nset style fill solid noborder\n";
+    for (const auto& p : panels)
+      gp << "set title '" << short_name(p.r->solver) << ", CT " << g(std::round(p.r->ct_s)) << " s'\n"
+         << "plot 'data/flow_" << p.r->solver << "_" << g(st) << ".dat' u 1:2:(" << g(0.5 * p.d) << "):(" << g(0.5 * p.d)
+         << "):3 w boxxy lc palette notitle\n";
+    gp << "unset multiplot\n";
+    const fs::path script = fig / ("flow_" + g(st) + ".gp");
+    write_file(script, gp.str());
+    run_gnuplot(script);
+    out.push_back(fig / png);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs::path& dir) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     throw std::runtime_error("gnuplot not found on PATH (Debian package gnuplot-nox): cannot draw the figures");
+  if (!in.scene.physics.compressible) return long_term_figures(in, t, dir);
   const scene::Scene& s = in.scene;
   const double pJ = s.p_J(), tA = s.acoustic_time();
   const fs::path fig = dir / "figures", data = fig / "data";

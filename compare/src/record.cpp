@@ -44,6 +44,22 @@ Record read_sph(const std::filesystem::path& file) {
     r.runup = series(se::runup);
     r.area_at_floor = series(se::area_at_floor);
     r.pair_min = series(se::pair_min);
+    // (run files of earlier versions lack these)
+    auto optional_series = [&](const char* name) {
+      return f.exists(rf::in(se::group, name)) ? series(name) : std::vector<double>{};
+    };
+    r.e_inflow = optional_series(se::e_inflow);
+    r.e_removed = optional_series(se::e_removed);
+    r.mach = optional_series(se::mach);
+    r.drho_max = optional_series(se::drho_max);
+    if (h5::has_attr(root, a::warnings)) {
+      const std::string w = h5::read_attr_string(root, a::warnings);
+      for (std::size_t b = 0, e; b < w.size(); b = e + 1) {
+        e = w.find('\n', b);
+        if (e == std::string::npos) e = w.size();
+        if (e > b) r.warnings.push_back(w.substr(b, e - b));
+      }
+    }
     std::vector<hsize_t> dims;
     const std::vector<double> pp = h5::read(root, rf::in(se::group, se::probe_p), &dims);
     const std::size_t nt = r.t.size(), np = r.heights.size();
@@ -51,6 +67,15 @@ Record read_sph(const std::filesystem::path& file) {
     r.probe.assign(np, std::vector<double>(nt));
     for (std::size_t i = 0; i < nt; ++i)
       for (std::size_t k = 0; k < np; ++k) r.probe[k][i] = pp[i * np + k];
+    if (f.exists(rf::in(rf::probes::group, rf::probes::gauges))) {
+      r.gauge_x = h5::read(root, rf::in(rf::probes::group, rf::probes::gauges));
+      const std::vector<double> gd = h5::read(root, rf::in(se::group, se::gauge_depth));
+      const std::size_t ng = r.gauge_x.size();
+      if (gd.size() != nt * ng) throw ReadError(file.string() + ": series/gauge_depth has the wrong shape");
+      r.gauge_depth.assign(ng, std::vector<double>(nt));
+      for (std::size_t i = 0; i < nt; ++i)
+        for (std::size_t k = 0; k < ng; ++k) r.gauge_depth[k][i] = gd[i * ng + k];
+    }
     namespace sn = rf::snapshot;
     if (f.exists(sn::group)) {
       for (std::size_t k = 0;; ++k) {

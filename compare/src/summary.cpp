@@ -37,8 +37,11 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   };
   std::vector<Scene> scenes;
   for (const fs::path& d : dirs) {
-    Scene s{d.filename().string(), d, read_csv(d / "very_short.csv"), read_csv(d / "wall_agreement.csv"),
-            read_csv(d / "short_term.csv"), read_csv(d / "long_term.csv"), read_csv(d / "runs.csv")};
+    // An acoustic scene has the very-short and short-term tables, a long-term scene long_term.csv.
+    const bool acoustic = !fs::exists(d / "long_term.csv");
+    auto table = [&](const char* name, bool here) { return here ? read_csv(d / name) : Csv{}; };
+    Scene s{d.filename().string(), d, table("very_short.csv", acoustic), table("wall_agreement.csv", acoustic),
+            table("short_term.csv", acoustic), table("long_term.csv", !acoustic), read_csv(d / "runs.csv")};
     scenes.push_back(std::move(s));
   }
   std::ostringstream md, vs_all, wa_all;
@@ -184,17 +187,27 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
                            : "No run reaches the short term yet: the rows above give the paper's values and say "
                              "where this suite's runs stop. The short-term scenes (with a pressure floor for "
                              "tension in both solvers) fill them.")
-     << "\n\n## Long term (ST 0.1-2 s): jet or reflected bore\n\n"
-     << "| scene | Fr | regime | run-up [m] | h1 [m] | bore speed [m/s] | wall force [N/m] | rho0 g h1^2/2 [N/m] | status |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "\n\n## Long term (ST to 2 s): the jet or the reflected bore\n\n"
+     << "| scene | solver | Fr | regime | largest run-up [m] | at [s] | h1 [m] | theory | bore speed [m/s] | theory | "
+        "wall force [N/m] | rho0 g h1^2/2 | CT [s] | status |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int long_run = 0;
   for (const auto& s : scenes)
-    for (const auto& r : s.lt.rows)
-      md << "| " << s.name << " | " << r[s.lt.col("fr")] << " | " << r[s.lt.col("regime")] << " | "
-         << f("%.3g", s.lt.number(r, "runup_m")) << " | " << f("%.3g", s.lt.number(r, "h1_m")) << " | "
-         << f("%.3g", s.lt.number(r, "bore_speed_mps")) << " | " << f("%.4g", s.lt.number(r, "wall_force_npm")) << " | "
-         << f("%.4g", s.lt.number(r, "ref_force_npm")) << " | " << r[s.lt.col("status")] << " |\n";
-  md << "\nThe long-term scenes (inflow, interFoam, Fr = 2.86 and 0.1 to 2 s) are not part of this "
-        "suite yet; their rows stay \"not run\".\n";
+    for (const auto& r : s.lt.rows) {
+      ++long_run;
+      md << "| " << s.name << " | " << short_name(r[s.lt.col("solver")]) << " | " << f("%.3g", s.lt.number(r, "fr"))
+         << " | " << r[s.lt.col("regime")] << " | " << f("%.3g", s.lt.number(r, "runup_m")) << " | "
+         << f("%.3g", s.lt.number(r, "runup_t_s")) << " | " << f("%.4g", s.lt.number(r, "h1_m")) << " | "
+         << f("%.4g", s.lt.number(r, "h1_theory_m")) << " | " << f("%.4g", s.lt.number(r, "bore_speed_mps")) << " | "
+         << f("%.4g", s.lt.number(r, "bore_speed_theory_mps")) << " | " << f("%.4g", s.lt.number(r, "wall_force_npm"))
+         << " | " << f("%.4g", s.lt.number(r, "ref_force_npm")) << " | " << f("%.1f", s.lt.number(r, "ct_s")) << " | "
+         << r[s.lt.col("status")] << " |\n";
+    }
+  md << "\n" << (long_run ? "The reflected bore against the shallow-water jump (h1, w) and the wall force at the end "
+                            "against rho0 g h1^2 / 2; the SPH energy budget is in each long-term scene's tables.md "
+                            "(energy.csv)."
+                          : "No long-term scene was run.")
+     << "\n";
 
   fs::create_directories(out);
   write_file(out / "very_short.csv", vs_all.str());

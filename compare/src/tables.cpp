@@ -25,7 +25,6 @@ constexpr double kShortTerm[] = {0.009, 0.010};
 constexpr double kShortMean[] = {0.006, 0.010};  ///< window of the short term's time mean [s]
 constexpr double kReproLimit = 0.10;             ///< repro_rel above this: "not reproducible"
 constexpr double kShortWindow = 0.010;           ///< the short term's impulse window [s]
-constexpr double kLongTermFroude[] = {2.86, 0.1};
 
 /// A CSV field: empty when there is no value.
 std::string num(double v) { return std::isfinite(v) ? number(v) : std::string(); }
@@ -123,6 +122,21 @@ std::vector<double> resampled(const Record* r, const std::vector<double>& f, con
   return out;
 }
 
+/// Run-up and cavitated area of both runs on the SPH run's times (else OpenFOAM's).
+ShortTermSeries wall_series(const Inputs& in) {
+  ShortTermSeries S;
+  const Record* grid = in.sph ? &*in.sph : (in.foam ? &*in.foam : nullptr);
+  if (!grid) return S;
+  S.t = grid->t;
+  const Record* sph = in.sph ? &*in.sph : nullptr;
+  const Record* foam = in.foam ? &*in.foam : nullptr;
+  S.sph_runup = resampled(sph, sph ? sph->runup : std::vector<double>{}, S.t);
+  S.foam_runup = resampled(foam, foam ? foam->runup : std::vector<double>{}, S.t);
+  S.sph_area = resampled(sph, sph ? sph->area_at_floor : std::vector<double>{}, S.t);
+  S.foam_area = resampled(foam, foam ? foam->area_at_floor : std::vector<double>{}, S.t);
+  return S;
+}
+
 }  // namespace
 
 std::vector<const Record*> Inputs::runs() const {
@@ -139,6 +153,7 @@ Inputs make_inputs(scene::Scene scene, std::string scene_file, std::optional<Rec
   for (const Record* r : in.runs())
     if (r->heights != s.probes.heights)
       throw ReadError(r->source + ": probe heights differ from the scene's " + in.scene_file);
+  if (!s.physics.compressible) return in;  // an artificial sound speed: no acoustics to compare with
   const double tv = acoustic_validity(s.geometry.L, s.fluid.c0);
   std::vector<double> grid;
   if (in.sph) grid = in.sph->t;
@@ -172,6 +187,12 @@ Tables make_tables(const Inputs& in) {
   const double pJ = s.p_J(), c0 = s.fluid.c0, tA = s.acoustic_time();
   const auto& G = s.geometry;
   Tables T;
+  if (!s.physics.compressible) {  // the long term
+    for (const Record* r : in.runs()) T.long_term.push_back(long_term_row(s, *r));
+    if (in.sph) T.energy = energy_budget(s, *in.sph);
+    T.short_series = wall_series(in);
+    return T;
+  }
 
   // Very short term: field peak at each very-short ST.
   for (double st : very_short_times(s)) {
@@ -286,29 +307,8 @@ Tables make_tables(const Inputs& in) {
   }
 
   // Run-up and cavitated area, on the SPH run's times (else OpenFOAM's).
-  {
-    const Record* grid = in.sph ? &*in.sph : (in.foam ? &*in.foam : nullptr);
-    if (grid) {
-      ShortTermSeries& S = T.short_series;
-      S.t = grid->t;
-      const Record* sph = in.sph ? &*in.sph : nullptr;
-      const Record* foam = in.foam ? &*in.foam : nullptr;
-      S.sph_runup = resampled(sph, sph ? sph->runup : std::vector<double>{}, S.t);
-      S.foam_runup = resampled(foam, foam ? foam->runup : std::vector<double>{}, S.t);
-      S.sph_area = resampled(sph, sph ? sph->area_at_floor : std::vector<double>{}, S.t);
-      S.foam_area = resampled(foam, foam ? foam->area_at_floor : std::vector<double>{}, S.t);
-    }
-  }
+  T.short_series = wall_series(in);
 
-  // Long term: layout only until the long-term scenes exist.
-  for (double fr : kLongTermFroude) {
-    LongTermRow row;
-    row.fr = fr;
-    row.regime = fr > 1. ? "jet" : "reflected bore";
-    const bool this_scene = std::abs(s.froude() - fr) <= 0.01 * fr && s.run.end_time >= 0.1;
-    row.status = this_scene ? "long-term analysis not implemented for this scene yet" : "not run";
-    T.long_term.push_back(row);
-  }
   return T;
 }
 
@@ -468,20 +468,84 @@ std::string markdown(const Inputs& in, const Tables& T) {
          "alpha.water >= 0.5 in the wall's column of cells). Area at the floor: water at p <= p_vapour - p_atm.\n\n";
   }
 
-  o << "## Long term\n\n| Fr | regime | run-up [m] | h1 [m] | bore speed [m/s] | wall force [N/m] | "
-       "rho0 g h1^2/2 [N/m] | status |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : T.long_term)
-    o << "| " << num(r.fr) << " | " << r.regime << " | " << (r.runup_m ? num(*r.runup_m) : "-") << " | "
-      << (r.h1_m ? num(*r.h1_m) : "-") << " | " << (r.bore_speed_mps ? num(*r.bore_speed_mps) : "-") << " | "
-      << (r.wall_force_npm ? num(*r.wall_force_npm) : "-") << " | " << (r.ref_force_npm ? num(*r.ref_force_npm) : "-")
-      << " | " << r.status << " |\n";
   return o.str();
 }
 
+
+std::string long_term_markdown(const Inputs& in, const Tables& T) {
+  const scene::Scene& s = in.scene;
+  const auto& G = s.geometry;
+  std::ostringstream o;
+  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
+  o << "# " << s.name << ": tables\n\n";
+  o << "Scene file `" << in.scene_file << "`: inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0)
+    << " m/s (Fr = " << fmt("%.3g", s.froude()) << ") from x = 0 against the wall at x = L = " << num(G.L)
+    << " m, to " << num(s.run.end_time) << " s; incompressible flow (OpenFOAM interFoam; SPH with the artificial "
+    << "sound speed c0 = " << num(s.fluid.c0) << " m/s).\n\n";
+  for (const Record* r : in.runs())
+    o << "- " << long_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s) << " s, " << r->steps
+      << " steps; `" << r->source << "`\n";
+  for (const Record* r : in.runs())
+    for (const auto& w : r->warnings) o << "- **warning** (" << long_name(r->solver) << "): " << w << "\n";
+  for (const Record* r : in.runs()) {
+    if (r->mach.size() == r->t.size() && !r->t.empty()) {
+      const double m = *std::max_element(r->mach.begin(), r->mach.end());
+      const double d = *std::max_element(r->drho_max.begin(), r->drho_max.end());
+      o << "- " << long_name(r->solver) << " compressibility: largest Mach number " << fmt("%.3f", m)
+        << ", largest |rho/rho0 - 1| " << fmt("%.2f %%", 100. * d) << "\n";
+    }
+    if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
+      const double expected = G.h0 * G.L + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
+      o << "- " << long_name(r->solver) << " water volume at " << fmt("%.3g", r->t.back()) << " s: "
+        << fmt("%.5g", r->water_volume.back()) << " m2/m against h0 (L + v0 t) = " << fmt("%.5g", expected) << " ("
+        << pct(r->water_volume.back() / expected - 1.) << ")\n";
+    }
+  }
+  const Bore b = reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
+  o << "\n## Long term: the jet or the reflected bore (long_term.csv)\n\n"
+       "| solver | regime | largest run-up [m] | at [s] | h1 at x = " << (s.probes.gauges.empty() ? kNaN : s.probes.gauges[0])
+    << " m [m] | h1 further up [m] | bore speed [m/s] | wall force at the end [N/m] | CT [s] | status |\n"
+       "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : T.long_term)
+    o << "| " << long_name(r.solver) << " | " << r.regime << " | " << g4(r.runup_m) << " | " << g4(r.runup_t_s) << " | "
+      << g4(r.h1_m) << " | " << g4(r.h1_far_m) << " | " << g4(r.bore_speed_mps) << " | " << g4(r.wall_force_npm)
+      << " | " << g4(r.ct_s) << " | " << r.status << " |\n";
+  o << "| shallow-water jump | reflected bore | - | - | " << fmt("%.4g", b.h1) << " | " << fmt("%.4g", b.h1) << " | "
+    << fmt("%.4g", b.speed) << " | " << fmt("%.4g", b.wall_force) << " (rho0 g h1^2/2) | - | theory |\n";
+  o << "\nThe bore passes a gauge when the depth there, averaged over 0.1 s, crosses (h0 + h1)/2 of the theory's h1; its speed is "
+       "the gauges' distance over the time between; h1 is the mean depth at the gauge nearest the wall from "
+       "the time the bore passed the next one to the end (further up: from as long again after). The wall "
+       "force is the mean over the run's last 0.1 s. The status judges a reflected bore against theory: "
+    << fmt("%.0f", 100. * kBoreHeightTol) << " % on h1, " << fmt("%.0f", 100. * kBoreSpeedTol) << " % on the speed, "
+    << fmt("%.0f", 100. * kBoreForceTol) << " % on the force.\n\n";
+  if (const auto& E = T.energy) {
+    const std::size_t n = E->t.size() - 1;
+    const double E0 = E->kinetic[0] + E->potential[0] + E->elastic[0];
+    o << "## SPH energy budget (energy.csv)\n\n"
+         "| t [s] | kinetic + potential + elastic [J/m] | brought in by the inflow [J/m] | taken out [J/m] | "
+         "dissipated [J/m] |\n|---|---|---|---|---|\n";
+    for (std::size_t i : {std::size_t{0}, n})
+      o << "| " << fmt("%.3g", E->t[i]) << " | " << fmt("%.6g", E->kinetic[i] + E->potential[i] + E->elastic[i])
+        << " | " << fmt("%.6g", E->inflow[i]) << " | " << fmt("%.6g", E->removed[i]) << " | "
+        << fmt("%.6g", E->dissipated[i]) << " |\n";
+    o << "\nDissipated: E(0) + inflow - taken out - E(t), the inflow counting each entering particle's "
+         "kinetic, potential and elastic energy and the flow work across x = 0 (v0 times the pressure force "
+         "on the section). Over the run: "
+      << fmt("%.4g", E->loss_rate) << " W/m, " << fmt("%.2f %%", 100. * E->loss_fraction)
+      << " of E(0) + inflow (E(0) = " << fmt("%.6g", E0) << " J/m).";
+    if (E->jump_rate > 0.)
+      o << " The theory's bore dissipates " << fmt("%.4g", E->jump_rate)
+        << " W/m (rho0 g h0 (v0 + w) (h1 - h0)^3 / (4 h0 h1)) once formed: the rest is the scheme's loss.";
+    o << "\n";
+  }
+  return o.str();
+}
 }  // namespace
 
-void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+namespace {
+
+/// The very-short and short-term tables of an acoustic scene.
+void write_acoustic_tables(const Tables& T, const std::filesystem::path& dir) {
   std::ostringstream vs;
   vs << "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\n";
   for (const auto& r : T.very_short)
@@ -520,16 +584,61 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
   }
   write_file(dir / "runup.csv", rc.str());
   write_file(dir / "cavitation.csv", cv.str());
+}
 
+/// The long-term tables of an incompressible scene.
+void write_long_term_tables(const Inputs& in, const Tables& T, const std::filesystem::path& dir) {
   std::ostringstream lt;
-  lt << "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status\n";
+  lt << "solver,fr,regime,runup_m,runup_t_s,h1_m,h1_theory_m,bore_speed_mps,bore_speed_theory_mps,"
+        "wall_force_npm,ref_force_npm,ct_s,status\n";
   for (const auto& r : T.long_term)
-    lt << num(r.fr) << "," << r.regime << "," << num(r.runup_m) << "," << num(r.h1_m) << ","
-       << num(r.bore_speed_mps) << "," << num(r.wall_force_npm) << "," << num(r.ref_force_npm) << ",\""
-       << r.status << "\"\n";
+    lt << r.solver << "," << num(r.fr) << "," << r.regime << "," << num(r.runup_m) << "," << num(r.runup_t_s) << ","
+       << num(r.h1_m) << "," << num(r.h1_theory_m) << "," << num(r.bore_speed_mps) << ","
+       << num(r.bore_speed_theory_mps) << "," << num(r.wall_force_npm) << "," << num(r.ref_force_npm) << ","
+       << num(r.ct_s) << ",\"" << r.status << "\"\n";
   write_file(dir / "long_term.csv", lt.str());
 
+  const auto& S = T.short_series;
+  std::ostringstream rc;
+  rc << "t,sph_m,foam_m\n";
+  for (std::size_t i = 0; i < S.t.size(); ++i)
+    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "\n";
+  write_file(dir / "runup.csv", rc.str());
+
+  if (const auto& E = T.energy) {
+    std::ostringstream en;
+    en << "t,kinetic,potential,elastic,inflow,removed,dissipated\n";
+    for (std::size_t i = 0; i < E->t.size(); ++i)
+      en << num(E->t[i]) << "," << num(E->kinetic[i]) << "," << num(E->potential[i]) << "," << num(E->elastic[i])
+         << "," << num(E->inflow[i]) << "," << num(E->removed[i]) << "," << num(E->dissipated[i]) << "\n";
+    write_file(dir / "energy.csv", en.str());
+  }
+
+  // The water depth at the gauges, each run on its own times.
+  std::ostringstream ga;
+  ga << "solver,t";
+  for (double x : in.scene.probes.gauges) ga << ",x=" << num(x);
+  ga << "\n";
+  for (const Record* r : in.runs()) {
+    if (r->gauge_depth.size() != in.scene.probes.gauges.size()) continue;
+    for (std::size_t i = 0; i < r->t.size(); ++i) {
+      ga << r->solver << "," << num(r->t[i]);
+      for (const auto& d : r->gauge_depth) ga << "," << num(d[i]);
+      ga << "\n";
+    }
+  }
+  write_file(dir / "gauges.csv", ga.str());
+}
+
+}  // namespace
+
+void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  if (in.scene.physics.compressible) write_acoustic_tables(T, dir);
+  else write_long_term_tables(in, T, dir);
+
   std::ostringstream ru;
+
   ru << "solver,scene,settings,ct_s,steps,source\n";
   for (const Record* r : in.runs())
     ru << r->solver << "," << in.scene.name << ",\"" << r->settings << "\"," << num(r->ct_s) << "," << r->steps
@@ -558,8 +667,12 @@ void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path
     }
     write_file(dir / ("series_" + r->solver + ".csv"), ts.str());
   }
-  write_file(dir / "wall_pressure_acoustic.csv", wall_pressure_csv(in.acoustic));
-  write_file(dir / "tables.md", markdown(in, T));
+  if (in.scene.physics.compressible) {
+    write_file(dir / "wall_pressure_acoustic.csv", wall_pressure_csv(in.acoustic));
+    write_file(dir / "tables.md", markdown(in, T));
+  } else {
+    write_file(dir / "tables.md", long_term_markdown(in, T));
+  }
 }
 
 }  // namespace impact::compare

@@ -126,6 +126,13 @@ int main(int argc, char** argv) {
                 static_cast<double>(r.pairs) / r.ct_s);
     std::printf("field peak %.4g Pa = %.4f p_J at ST %.4g s, (x, y) = (%.4f, %.4f) m\n", r.peak.p,
                 r.peak.p / s.p_J(), r.peak_time, r.peak.x, r.peak.y);
+    std::printf("Mach       %.4f at ST %.4g s; |rho/rho0 - 1| up to %.3g %% at ST %.4g s (c0 %g m/s%s)\n", r.mach,
+                r.mach_time, 100. * r.drho, r.drho_time, s.fluid.c0,
+                s.physics.compressible ? "" : ", artificial");
+    if (s.physics.inflow)
+      std::printf("inflow     %ld particles, %.6g kg/m, %.6g J/m (flow work across x = 0 included)\n", r.inflow.particles,
+                  r.inflow.mass, r.inflow.energy);
+    if (!r.warnings.empty()) std::printf("warnings   %s", r.warnings.c_str());
     return kExitOk;
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "sph: scene error: %s\n", e.what());

@@ -10,14 +10,14 @@ namespace impact::sph {
 void AdamiWall::build(const Particles& P, const CellList& cells, Real radius) {
   walls_.clear();
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::fluid) walls_.push_back(static_cast<std::int32_t>(i));
+    if (!is_water(P.kind[i])) walls_.push_back(static_cast<std::int32_t>(i));
   }
   first_.assign(walls_.size() + 1, 0);
   fluid_.clear();
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const std::int32_t w = walls_[k];
     cells.for_each_near(P.x[w], P.y[w], radius, w, P.x, P.y, [&](std::int32_t j, Real, Real, Real) {
-      if (P.kind[j] == Kind::fluid) fluid_.push_back(j);
+      if (is_water(P.kind[j])) fluid_.push_back(j);  // the inflow buffer is water the bed sees too
     });
     first_[k + 1] = static_cast<std::int64_t>(fluid_.size());
   }

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "impact/sph/inflow.hpp"
+
 namespace impact::sph {
 
 namespace {
@@ -48,8 +50,12 @@ Particles build_impact(const scene::Scene& s) {
   Particles P;
   P.reserve(s.sph_particle_count());
   add_fluid_block(P, 0., L, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
-  // Bed under the water, extended behind the back end by the boundary thickness.
-  add_boundary_block(P, Kind::bed, -t, L, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  // The inflow buffer behind x = 0 ([physics] inflow).
+  const InflowBuffer inflow(s);
+  inflow.populate(P, eos);
+  // Bed under the water and the buffer, extended behind them by the boundary thickness.
+  const Real back = s.inflow_layers() * d0 + t;
+  add_boundary_block(P, Kind::bed, -back, L, -t, 0., d0, rho0, 0., 1., eos, hydro);
   // Corner (below the bed face, behind the wall face): part of the wall, no normal.
   add_boundary_block(P, Kind::wall, L, L + t, -t, 0., d0, rho0, 0., 0., eos, hydro);
   // Wall up to the top of the Eulerian domain.

@@ -77,4 +77,34 @@ Real area_at_floor(const Particles& P, Real p_floor) {
   return area;
 }
 
+Real depth_at(const Particles& P, Real x, Real h) {
+  // sum_i V_i w(x_i - x), w the 1D cubic B-spline of smoothing length h
+  // (support 2h, unit integral): the water volume per width near x, spread
+  // smoothly so that particles crossing the gauge do not make it jump.
+  const Real inv_h = 1. / h;
+  Real depth = 0.;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) reduction(+ : depth)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const Real q = std::abs(P.x[i] - x) * inv_h;
+    if (q >= 2.) continue;
+    const Real w = q < 1. ? (2. / 3. - q * q + 0.5 * q * q * q) : (2. - q) * (2. - q) * (2. - q) / 6.;
+    depth += P.mass[i] / P.rho[i] * w * inv_h;
+  }
+  return depth;
+}
+
+Compressibility compressibility(const Particles& P, Real c0, Real rho0) {
+  Real v2 = 0., drho = 0.;
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) reduction(max : v2, drho)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    v2 = std::max(v2, P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+    drho = std::max(drho, std::abs(P.rho[i] / rho0 - 1.));
+  }
+  return {std::sqrt(v2) / c0, drho};
+}
+
 }  // namespace impact::sph

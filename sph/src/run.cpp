@@ -26,6 +26,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// |rho / rho0 - 1| above which a run with an artificial sound speed warns.
+constexpr double kDensityWarning = 0.01;
+
 /// Wall force per unit width: the integral of the Shepard-interpolated fluid
 /// pressure along the wall face x = L, sampled every d0 / 2 up to where the
 /// kernel sum says the water ends.
@@ -80,12 +83,14 @@ class RunWriter {
     h5::write_attr(probes_.id(), pr::x, probe_x(s));
     h5::write_attr(probes_.id(), pr::min_kernel_sum, s.probes.min_kernel_sum);
     h5::write_attr(probes_.id(), pr::rule, std::string("sum W V p / sum W V over fluid particles"));
+    if (!s.probes.gauges.empty()) h5::write(probes_.id(), pr::gauges, s.probes.gauges);
     namespace se = h5::run_file::series;
     series_ = file_.group(se::group);
     const std::size_t np = s.probes.heights.size();
     for (const char* name : se::scalars) cols_.emplace_back(series_.id(), name, 1);
     probe_p_ = h5::Series(series_.id(), se::probe_p, np);
     probe_w_ = h5::Series(series_.id(), se::probe_kernel_sum, np);
+    if (!s.probes.gauges.empty()) gauge_ = h5::Series(series_.id(), se::gauge_depth, s.probes.gauges.size());
     snaps_ = file_.group(h5::run_file::snapshot::group);
     file_.flush();
   }
@@ -95,11 +100,13 @@ class RunWriter {
   FieldPeak sample(const Solver& S, double ct) {
     const FieldPeak f = field_peak(S.particles());
     const Energy e = energy(S.particles(), S.eos(), S.gravity());
+    last_ = compressibility(S.particles(), scene_.fluid.c0, scene_.fluid.rho0);
     const double vals[] = {S.time(),   static_cast<double>(S.steps()), S.last_dt(), f.p, f.x, f.y,
                            wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct,
                            runup(S.particles(), scene_.geometry.L, scene_.sph.d0),
                            area_at_floor(S.particles(), scene_.fluid.p_vapour - scene_.fluid.p_atm),
-                           S.nearest_pair()};
+                           S.nearest_pair(), S.inflow().energy, S.removed_energy(), last_.mach, last_.drho};
+    static_assert(std::size(vals) == std::size(h5::run_file::series::scalars));
     for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
     const double xp = probe_x(scene_);
     row_p_.clear();
@@ -113,9 +120,17 @@ class RunWriter {
     }
     probe_p_.append(row_p_.data());
     probe_w_.append(row_w_.data());
+    if (!scene_.probes.gauges.empty()) {
+      row_g_.clear();
+      for (double x : scene_.probes.gauges) row_g_.push_back(depth_at(S.particles(), x, 2. * scene_.sph.d0));
+      gauge_.append(row_g_.data());
+    }
     file_.flush();
     return f;
   }
+
+  /// The compressibility at the last sample.
+  [[nodiscard]] const Compressibility& compressibility_now() const noexcept { return last_; }
 
   void snapshot(const Solver& S) {
     namespace sn = h5::run_file::snapshot;
@@ -135,9 +150,11 @@ class RunWriter {
     write_xdmf(P.size());
   }
 
-  void finish(const Solver& S, double ct) {
+  void finish(const Solver& S, double ct, const std::string& warnings) {
     namespace a = h5::run_file::attr;
     const hid_t root = file_.id();
+    h5::write_attr(root, a::inflow_particles, static_cast<std::int64_t>(S.inflow().particles));
+    h5::write_attr(root, a::warnings, warnings);
     h5::write_attr(root, a::steps, static_cast<std::int64_t>(S.steps()));
     h5::write_attr(root, a::ct_s, ct);
     h5::write_attr(root, a::end_time, S.time());
@@ -211,8 +228,9 @@ class RunWriter {
   h5::File file_;
   h5::Handle probes_, series_, snaps_;
   std::vector<h5::Series> cols_;
-  h5::Series probe_p_, probe_w_;
-  std::vector<double> row_p_, row_w_;
+  h5::Series probe_p_, probe_w_, gauge_;
+  std::vector<double> row_p_, row_w_, row_g_;
+  Compressibility last_;
   std::vector<double> times_;
 };
 
@@ -253,12 +271,35 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const double tol = 1e-12 * std::max(t_end, 1e-30);
 
+  // An artificial sound speed ([physics] compressible = false) is a model
+  // of incompressible water only while the density barely varies.
+  std::string warnings;
+  bool warned = false;
   auto observe = [&] {
     if (S.time() + tol >= static_cast<double>(k_sample) * dts) {
       const FieldPeak f = out.sample(S, elapsed());
       if (f.p > sum.peak.p) {
         sum.peak = f;
         sum.peak_time = S.time();
+      }
+      const Compressibility& c = out.compressibility_now();
+      if (c.mach > sum.mach) {
+        sum.mach = c.mach;
+        sum.mach_time = S.time();
+      }
+      if (c.drho > sum.drho) {
+        sum.drho = c.drho;
+        sum.drho_time = S.time();
+      }
+      if (!s.physics.compressible && c.drho > kDensityWarning && !warned) {
+        warned = true;
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "the density varies by %.2f %% (above %.0f %%) at ST %.4g s, Mach %.3f: the "
+                      "artificial sound speed c0 = %g m/s is low for this flow",
+                      100. * c.drho, 100. * kDensityWarning, S.time(), c.mach, s.fluid.c0);
+        warnings += std::string(b) + "\n";
+        std::fprintf(stderr, "sph %s: warning: %s\n", s.name.c_str(), b);
       }
       while (static_cast<double>(k_sample) * dts <= S.time() + tol) ++k_sample;
     }
@@ -295,7 +336,9 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   sum.end_time = S.time();
   sum.pairs = S.pair_count();
   sum.removed = S.removed();
-  out.finish(S, sum.ct_s);
+  sum.inflow = S.inflow();
+  sum.warnings = warnings;
+  out.finish(S, sum.ct_s, warnings);
   return sum;
 }
 

@@ -43,6 +43,7 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
       W_(s.h()),
       eos_(s.fluid.rho0, s.fluid.c0, s.fluid.gamma),
       integrator_(boundary_evolves_, opt.periodic, threads_),
+      inflow_(s),
       p_floor_(s.pressure_floor()) {
   const Real h = s.h(), c0 = s.fluid.c0;
   diffusion_ = {s.sph.xi * h * c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.g / (c0 * c0) : 0.};
@@ -62,8 +63,17 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
 
   const std::size_t n = P_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::fluid) P_.u[i] = P_.v[i] = 0.;
+    if (!is_water(P_.kind[i])) P_.u[i] = P_.v[i] = 0.;
   }
+  // The inflow's particles join within this capacity: no allocation in the time loop.
+  const std::size_t cap = n + s.sph_inflow_count();
+  P_.reserve(cap);
+  scratch_.reserve(cap);
+  for (auto* a : {&rates_, &predicted_}) a->reserve(cap);
+  sides_.reserve(cap);
+  r2min_.reserve(cap);
+  fluid_.reserve(cap);
+  if (s.physics.shifting) shift_sums_.reserve(cap);
   dt_floor_ = s.checks.dt_min * s.sph_dt_estimate();
   rebuild();
   refresh_state();
@@ -99,9 +109,10 @@ bool Solver::stale_after(Real dt) const {
   int stale = 0;
 #pragma omp parallel for schedule(static) reduction(| : stale) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::fluid) continue;
-    const Real dx = P_.x[i] + dt * P_.u[i] + half_dt2 * rates_[i].ax - xb[i];
-    Real dy = P_.y[i] + dt * P_.v[i] + half_dt2 * rates_[i].ay - yb[i];
+    if (!is_water(P_.kind[i])) continue;
+    const Real a = P_.kind[i] == Kind::fluid ? half_dt2 : 0.;  // the buffer moves at its imposed speed
+    const Real dx = P_.x[i] + dt * P_.u[i] + a * rates_[i].ax - xb[i];
+    Real dy = P_.y[i] + dt * P_.v[i] + a * rates_[i].ay - yb[i];
     if (opt_.periodic.y) dy -= L * std::round(dy / L);
     stale |= (dx * dx + dy * dy > lim) ? 1 : 0;
   }
@@ -121,7 +132,7 @@ void Solver::refresh_state() {
       P_.rho[i] = std::exp(P_.log_rho[i]);
       P_.p[i] = std::max(eos_.pressure(P_.rho[i]), p_floor_);  // eq. (4), floored
     }
-    if (!adami || P_.kind[i] == Kind::fluid) side(i);
+    if (!adami || is_water(P_.kind[i])) side(i);
   }
   if (adami) {
     // The wall's state follows the fluid's just computed.
@@ -208,6 +219,11 @@ void Solver::remove_escaped() {
     if (k < out.size() && out[k] == static_cast<std::int32_t>(i)) ++k;
     else keep.push_back(static_cast<std::int32_t>(i));
   }
+  for (const std::int32_t i : out) {
+    const Real m = P_.mass[i];
+    removed_energy_ += m * (0.5 * (P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]) + g_ * P_.y[i] +
+                            eos_.specific_energy(P_.rho[i]));
+  }
   P_.permute(keep, scratch_);
   removed_ += static_cast<long>(out.size());
   rebuild();
@@ -236,6 +252,10 @@ void Solver::shift(Real dt) {
 
 Real Solver::step(Real t_target) {
   if (scene_.checks.escape == scene::Escape::remove) remove_escaped();
+  if (inflow_.feed(P_, eos_)) {  // buffer particles past x = 0 joined the fluid
+    rebuild();
+    refresh_state();
+  }
   if (opt_.reorder_every > 0 && steps_ - last_rebuild_ >= opt_.reorder_every) {
     rebuild();
     refresh_state();
@@ -262,6 +282,7 @@ Real Solver::step(Real t_target) {
     l = plan();
   }
   integrator_.predict(P_, rates_, l.dt);
+  inflow_.advance(P_, l.dt, threads_);  // at its imposed speed: where it will be at the step's end
   refresh_state();
   rates(predicted_, true);  // rates at the predicted state (and the shifting's sums)
   integrator_.correct(P_, rates_, predicted_, l.dt);

@@ -38,6 +38,9 @@ struct Record {
   std::vector<double> water_volume;         ///< water volume per width [m2] at t (OpenFOAM); empty for SPH
   std::vector<double> water_mass;           ///< water mass per width [kg/m] at t (OpenFOAM); empty for SPH
   std::vector<double> e_kinetic, e_potential, e_elastic;  ///< energy budget per width [J/m] at t (SPH); empty for OpenFOAM
+  std::vector<double> e_inflow;             ///< energy brought in by the inflow so far, flow work included [J/m] (SPH)
+  std::vector<double> e_removed;            ///< energy taken out by particles leaving the domain so far [J/m] (SPH)
+  std::vector<double> mach, drho_max;       ///< largest |v| / c0 and |rho / rho0 - 1| of the fluid at t (SPH)
   std::vector<double> runup;                ///< highest wet point on the wall face [m] at t
   std::vector<double> area_at_floor;        ///< water area at p <= p_vapour - p_atm [m2/m] at t
   std::vector<double> pair_min;             ///< nearest particle pair [m] at t (SPH); empty for OpenFOAM

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "impact/compare/long_term.hpp"
 #include "impact/compare/record.hpp"
 #include "impact/scene/scene.hpp"
 
@@ -78,22 +79,16 @@ struct ShortTermSeries {
   std::vector<double> sph_area, foam_area;    ///< water area at the cavitation floor [m2/m]
 };
 
-/// Long-term outcome for one Froude number.
-struct LongTermRow {
-  double fr = 0.;
-  std::string regime;  ///< the expected pattern: "jet" or "reflected bore"
-  std::optional<double> runup_m, h1_m, bore_speed_mps, wall_force_npm, ref_force_npm;
-  std::string status;
-};
-
-/// All tables of one scene.
+/// All tables of one scene: an acoustic scene ([physics] compressible) has
+/// the very-short and short-term tables, an incompressible one the long term.
 struct Tables {
   std::vector<VeryShortRow> very_short;
   std::vector<AgreementRow> wall_agreement;
   std::vector<ImpulseRow> impulse;
   std::vector<ShortTermRow> short_term;
   ShortTermSeries short_series;
-  std::vector<LongTermRow> long_term;
+  std::vector<LongTermRow> long_term;  ///< one row per run
+  std::optional<EnergyBudget> energy;  ///< the SPH run's (long term)
 };
 
 /// Snapshot times that belong to the very short term (ST <= 10 h0 / c0).
@@ -102,8 +97,9 @@ struct Tables {
 [[nodiscard]] Tables make_tables(const Inputs& in);
 
 /// \brief Write the tables into dir: very_short.csv, wall_agreement.csv,
-///        wall_impulse.csv, short_term.csv, runup.csv, cavitation.csv,
-///        long_term.csv, runs.csv (each run's
+///        wall_impulse.csv, short_term.csv, runup.csv, cavitation.csv for an
+///        acoustic scene, long_term.csv, energy.csv, runup.csv, gauges.csv
+///        for an incompressible one; runs.csv (each run's
 ///        settings and CT), series_<solver>.csv (field peak, wall force, energy
 ///        or water volume, CT at each t),
 ///        wall_pressure_<solver>.csv for each series and tables.md. Each file

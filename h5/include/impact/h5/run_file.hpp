@@ -37,6 +37,8 @@ inline constexpr const char* ct_s = "ct_s";
 inline constexpr const char* end_time = "end_time";
 inline constexpr const char* pairs = "pairs";
 inline constexpr const char* removed = "removed";  ///< fluid particles removed for leaving the domain box
+inline constexpr const char* inflow_particles = "inflow_particles";  ///< particles the inflow brought in
+inline constexpr const char* warnings = "warnings";  ///< what a reader of the results should know, one per line ("" if none)
 }  // namespace attr
 
 /// The wall probes: `probes/heights`, with attributes x, min_kernel_sum, rule.
@@ -46,6 +48,7 @@ inline constexpr const char* heights = "heights";
 inline constexpr const char* x = "x";
 inline constexpr const char* min_kernel_sum = "min_kernel_sum";
 inline constexpr const char* rule = "rule";
+inline constexpr const char* gauges = "gauges";  ///< x of the water-depth gauges (when the scene has any)
 }  // namespace probes
 
 /// Time series, one row per sample, in `series/`.
@@ -67,10 +70,16 @@ inline constexpr const char* area_at_floor = "area_at_floor";  ///< fluid area a
 inline constexpr const char* pair_min = "pair_min";          ///< nearest pair of the fluid (fluid or wall partner) [m]
 inline constexpr const char* probe_p = "probe_p";                    ///< rows = samples, columns = probes
 inline constexpr const char* probe_kernel_sum = "probe_kernel_sum";  ///< the same shape
+inline constexpr const char* gauge_depth = "gauge_depth";  ///< rows = samples, columns = gauges: water depth [m]
+inline constexpr const char* e_inflow = "e_inflow";    ///< energy the inflow brought in so far, flow work included [J/m]
+inline constexpr const char* e_removed = "e_removed";  ///< energy the removed particles took out so far [J/m]
+inline constexpr const char* mach = "mach";            ///< max |v| / c0 over the fluid
+inline constexpr const char* drho_max = "drho_max";    ///< max |rho / rho0 - 1| over the fluid
 /// The one-column series, in the order the writer appends them.
 inline constexpr const char* scalars[] = {t,          step,      dt,          p_max,      p_max_x, p_max_y,
                                           wall_force, e_kinetic, e_potential, e_elastic, ct,
-                                          runup,      area_at_floor, pair_min};
+                                          runup,      area_at_floor, pair_min, e_inflow, e_removed,
+                                          mach,       drho_max};
 }  // namespace series
 
 /// Particle snapshots: `snapshots/NNNN/` with attributes t and step.

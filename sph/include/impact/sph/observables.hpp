@@ -44,5 +44,17 @@ struct ProbeReading {
 /// \brief Area of the fluid at or below the pressure `p_floor` (the
 ///        cavitation floor), sum of m / rho [m2 per m].
 [[nodiscard]] Real area_at_floor(const Particles& P, Real p_floor);
+/// \brief Water depth at x [m]: sum_i V_i w(x_i - x) over the fluid, w the 1D
+///        cubic B-spline of smoothing length h (unit integral) — the fluid
+///        volume per width around x, i.e. the integral of the water fraction
+///        over the column, as an Eulerian gauge has it.
+[[nodiscard]] Real depth_at(const Particles& P, Real x, Real h);
+/// \brief Compressibility of a weakly compressible run: the largest Mach
+///        number |v| / c0 and the largest |rho / rho0 - 1| of the fluid.
+struct Compressibility {
+  Real mach = 0.;
+  Real drho = 0.;
+};
+[[nodiscard]] Compressibility compressibility(const Particles& P, Real c0, Real rho0);
 
 }  // namespace impact::sph

@@ -61,12 +61,12 @@ class RatesVisitor {
   };
 
   [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
-    return {sides_[i], kind_[i] == Kind::fluid, {}, std::numeric_limits<Real>::infinity(), {}};
+    return {sides_[i], is_water(kind_[i]), {}, std::numeric_limits<Real>::infinity(), {}};
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
     if (r2 == 0.) return;
-    const bool b_fluid = kind_[j] == Kind::fluid;
+    const bool b_fluid = is_water(kind_[j]);
     const PairSide& b = sides_[j];
     PairGeom g;
     g.rx = rx;

@@ -33,6 +33,10 @@ struct RunSummary {
   long removed = 0;         ///< fluid particles removed for leaving the domain box
   FieldPeak peak;           ///< largest field peak over the run
   double peak_time = 0.;
+  double mach = 0., mach_time = 0.;  ///< largest Mach number |v| / c0 of the fluid, and when
+  double drho = 0., drho_time = 0.;  ///< largest |rho / rho0 - 1| of the fluid, and when
+  InflowTally inflow;       ///< what the inflow brought in
+  std::string warnings;     ///< one per line (e.g. the density of an artificial sound speed)
 };
 
 /// \brief Raised when a run goes bad (non-finite state, collapsed step); the

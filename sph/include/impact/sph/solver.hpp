@@ -5,8 +5,9 @@
 ///        of terms.hpp that the scene's [physics] table asks for, the step of
 ///        eq. (7)-(8), and the wall of the scene's [sph] boundary; with
 ///        [physics] pressure_floor no pressure (EOS or wall) falls below
-///        p_vapour - p_atm, and with [physics] shifting the particles are
-///        shifted after each step (shifting.hpp).
+///        p_vapour - p_atm, with [physics] shifting the particles are
+///        shifted after each step (shifting.hpp), and with [physics] inflow
+///        the inflow buffer (inflow.hpp) feeds the fluid at x = 0.
 #pragma once
 
 #include <array>
@@ -18,6 +19,7 @@
 #include "impact/sph/adami_wall.hpp"
 #include "impact/sph/cell_list.hpp"
 #include "impact/sph/eos.hpp"
+#include "impact/sph/inflow.hpp"
 #include "impact/sph/integrator.hpp"
 #include "impact/sph/kernel.hpp"
 #include "impact/sph/pair_list.hpp"
@@ -69,6 +71,10 @@ class Solver {
   [[nodiscard]] std::uint64_t pair_count() const noexcept { return pairs_; }
   /// Fluid particles removed so far for leaving the domain box ([checks] escape = "remove").
   [[nodiscard]] long removed() const noexcept { return removed_; }
+  /// Kinetic, potential and elastic energy the removed particles took with them [J/m].
+  [[nodiscard]] Real removed_energy() const noexcept { return removed_energy_; }
+  /// What the inflow ([physics] inflow) has brought in so far.
+  [[nodiscard]] const InflowTally& inflow() const noexcept { return inflow_.tally(); }
 
   /// Distance of the nearest pair with a fluid particle in it at the last
   /// rate evaluation [m] (infinity when there is none).
@@ -111,6 +117,7 @@ class Solver {
   PairList pairs_list_;
   AdamiWall wall_;  // the Adami wall's particles and their fluid neighbours
   PredictorCorrector integrator_;
+  InflowBuffer inflow_;  // [physics] inflow
   Rates rates_;      // at step n
   Rates predicted_;  // at the predicted state
   PairPass pass_ = nullptr;
@@ -130,6 +137,7 @@ class Solver {
   std::uint64_t pairs_ = 0;
   long last_rebuild_ = 0;
   long removed_ = 0;
+  Real removed_energy_ = 0.;
   Real dt_floor_ = 0.;  // [checks] dt_min times the initial estimate
 
   std::vector<PairSide> sides_;  // what the pair terms read, per particle

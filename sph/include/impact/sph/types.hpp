@@ -10,11 +10,16 @@ namespace impact::sph {
 using Real = double;
 using Vec2 = Eigen::Matrix<Real, 2, 1>;
 
-/// Particle kinds. Boundary particles never move.
+/// Particle kinds. Boundary particles never move; the inflow buffer moves at v0.
 enum class Kind : std::uint8_t {
   fluid = 0,
   wall = 1,    ///< the vertical wall (face at x = L), corner included
   bed = 2,     ///< the flat bed (face at y = 0)
+  inflow = 3,  ///< the inflow buffer behind x = 0: water of imposed state, moving at v0
 };
+
+/// Water that a fluid particle interacts with as water: the fluid, and the
+/// inflow buffer (whose state is imposed, not evolved).
+[[nodiscard]] constexpr bool is_water(Kind k) noexcept { return k == Kind::fluid || k == Kind::inflow; }
 
 }  // namespace impact::sph
