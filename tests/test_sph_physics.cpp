@@ -339,3 +339,69 @@ TEST(RunFile, InterruptedRunIsReadableAndMarkedIncomplete) {
   EXPECT_THROW((void)compare::read_sph(file), compare::ReadError);
   std::filesystem::remove_all(dir);
 }
+
+// ---------------------------------------------------------------------------
+// The inflow buffer feeding a channel: the stream near the inlet stays the
+// uniform (h0, v0) layer it is fed as (no pressure shock at the buffer's
+// edge), and the mass brought in is rho h0 v0 t to within one column.
+TEST(Inflow, UniformStreamStaysUniformAndBringsItsMass) {
+  scene::Scene c;
+  c.geometry.h0 = 0.1;
+  c.geometry.v0 = 0.2;
+  c.geometry.L = 1.2;  // the wall's reflection reaches x = 0.3 m only after the window
+  c.geometry.height = 0.3;
+  c.sph.d0 = 0.01;
+  c.fluid.c0 = 20.;  // artificial: 20 sqrt(g h0)
+  c.physics.gravity = true;
+  c.physics.density_diffusion = true;
+  c.sph.diffusion_hydrostatic = true;
+  c.physics.viscosity = true;
+  c.physics.lennard_jones = true;
+  c.sph.lj_D = 5. * c.fluid.g * c.geometry.h0;
+  c.sph.front = scene::Front::riemann;
+  c.sph.riemann_eta = 1000.;
+  c.physics.inflow = true;
+  c.physics.compressible = false;
+  c.run.end_time = 0.5;
+  c.probes.heights = {0.01};
+  scene::validate(c);
+  const double rho0 = c.fluid.rho0, g = c.fluid.g, h0 = c.geometry.h0, v0 = c.geometry.v0, d0 = c.sph.d0;
+
+  Solver S(c, build_impact(c));
+  double mass0 = 0.;
+  for (std::size_t i = 0; i < S.particles().size(); ++i)
+    if (S.particles().kind[i] == Kind::fluid) mass0 += S.particles().mass[i];
+  const std::size_t n0 = S.particles().size();
+  // The wall's impact (rho0 c0 v0 = 4 rho0 g h0 at this sound speed) rings
+  // through the channel acoustically; the layer's state is judged on its
+  // time means over 0.1-0.5 s, sampled every 0.01 s.
+  const double ys[] = {0.02, 0.05, 0.08};
+  double depth = 0., u = 0., p[3] = {0., 0., 0.};
+  int n = 0;
+  for (double t = 0.1; t <= 0.5 + 1e-9; t += 0.01, ++n) {
+    while (S.time() < t - 1e-12) S.step(t);
+    const Particles& P = S.particles();
+    depth += depth_at(P, 0.2, 2. * d0);
+    double mu = 0., m = 0.;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::fluid && P.x[i] > 0.05 && P.x[i] < 0.35) {
+        mu += P.mass[i] * P.u[i];
+        m += P.mass[i];
+      }
+    u += mu / m;
+    for (int k = 0; k < 3; ++k) p[k] += probe(P, S.cells(), S.kernel(), 0.1, ys[k]).p;
+  }
+  EXPECT_NEAR(depth / n, h0, 0.02 * h0) << "mean depth at x = 0.2 m";
+  EXPECT_NEAR(u / n, v0, 0.03 * v0) << "mean velocity of 0.05 < x < 0.35 m";
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(p[k] / n, rho0 * g * (h0 - ys[k]), 0.05 * rho0 * g * h0) << "mean pressure at (0.1, " << ys[k] << ") m";
+
+  double mass = 0.;
+  for (std::size_t i = 0; i < S.particles().size(); ++i)
+    if (S.particles().kind[i] == Kind::fluid) mass += S.particles().mass[i];
+  const double column = rho0 * h0 * d0;
+  EXPECT_NEAR(mass - mass0, rho0 * h0 * v0 * S.time(), column);
+  EXPECT_NEAR(S.inflow().mass, mass - mass0, 1e-9 * mass);
+  // One new buffer particle for each that entered: the buffer keeps its size.
+  EXPECT_EQ(S.particles().size(), n0 + static_cast<std::size_t>(S.inflow().particles));
+}
