@@ -11,6 +11,7 @@ namespace impact::foam::schema {
 
 /// caseSettings keys (scalars unless said).
 namespace key {
+inline constexpr const char* solver = "solver";          ///< the OpenFOAM application Allrun runs
 inline constexpr const char* pAmb = "pAmb";              ///< ambient pressure; gauge = p - pAmb [Pa]
 inline constexpr const char* deltaT = "deltaT";          ///< fixed time step [s]
 inline constexpr const char* endTime = "endTime";        ///< [s]
@@ -22,7 +23,12 @@ inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dict
 inline constexpr const char* pMin = "pMin";                  ///< lowest absolute pressure [Pa]
 inline constexpr const char* fieldEvery = "fieldEvery";      ///< time steps between writes of p, alpha.water
 inline constexpr const char* checkCourantMax = "checkCourantMax";    ///< the log check's Courant limit
-inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's absolute pressure limit [Pa]
+inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's highest pressure (p) [Pa]
+inline constexpr const char* checkPressureMin = "checkPressureMin";  ///< the log check's lowest pressure (p) [Pa]
+// interFoam (incompressible) cases only
+inline constexpr const char* sampleInterval = "sampleInterval";  ///< run time between samples of every function object [s]
+inline constexpr const char* yEdges = "yEdges";                  ///< list: y of the cell edges of a column, bed to top [m]
+inline constexpr const char* gaugeX = "gaugeX";                  ///< list: x of the water-depth gauges [m]
 }  // namespace key
 
 /// A function object of system/sampling and the file it writes in
@@ -41,9 +47,19 @@ inline constexpr FunctionObject wall_force{"wallForce", "force.dat"};           
 inline constexpr FunctionObject wall_column{"wallColumn", "alpha.water"};  ///< alpha.water in every wall cell
 /// writeObjects of p and alpha.water into the time folders (no postProcessing file)
 inline constexpr FunctionObject floor_fields{"floorFields", ""};
-/// The functions of system/sampling, all of them.
+/// alpha.water in every cell of the column at each gauge x (interFoam cases)
+inline constexpr FunctionObject water_gauges{"waterGauges", "alpha.water"};
+/// The functions of system/sampling (compressibleInterFoam), all of them.
 inline constexpr FunctionObject sampling[] = {wall_probes, cell_probes, pressure_min_max, water_volume,
                                               water_mass,  wall_force,  wall_column,      floor_fields};
+/// The functions of incompressible/system/sampling (interFoam), all of them.
+inline constexpr FunctionObject sampling_incompressible[] = {wall_probes,  cell_probes, pressure_min_max,
+                                                             water_volume, wall_force,  wall_column,
+                                                             water_gauges};
+
+/// The applications caseSettings' solver names.
+inline constexpr const char* compressible_solver = "compressibleInterFoam";
+inline constexpr const char* incompressible_solver = "interFoam";
 
 /// Snapshot k is the surfaces function "snapshot<k>" (caseSettings snapshotFunctions).
 inline constexpr const char* snapshot_prefix = "snapshot";

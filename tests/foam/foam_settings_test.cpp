@@ -115,12 +115,115 @@ TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
   const auto snaps = list(e, "snapshotTimes");
   ASSERT_EQ(snaps.size(), s.run.snapshot_times.size());
   for (std::size_t i = 0; i < snaps.size(); ++i) expect_rel(snaps[i], s.run.snapshot_times[i]);
-  // Run checks: the Courant limit as given, the pressure limit absolute.
+  // Run checks: the Courant limit as given, the pressure limits absolute.
   expect_rel(number(e, "checkCourantMax"), s.checks.courant_max);
   expect_rel(number(e, "checkPressureMax"), pAmb + s.checks.pressure_max * s.p_J());
+  EXPECT_EQ(number(e, "checkPressureMin"), 0.);
+  EXPECT_EQ(e.at("solver"), "compressibleInterFoam");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("impact-c1400.toml", "impact-c700.toml"));
+
+/// The long-term scenes: interFoam, gauge pressure, the adaptive step
+/// sampled at the scene's interval, square cells up to the fine region's top
+/// and rows growing gently above it.
+class LongScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LongScene, CaseSettingsCarryTheSceneNumbers) {
+  const scene::Scene s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/" + GetParam());
+  const auto e = entries(case_settings(s));
+  const auto& g = s.geometry;
+  EXPECT_EQ(e.at("solver"), "interFoam");
+  EXPECT_EQ(number(e, "pAmb"), 0.);
+  expect_rel(number(e, "rho0"), s.fluid.rho0);
+  expect_rel(number(e, "nu"), s.fluid.nu);
+  expect_rel(number(e, "rhoAir"), 1.2);
+  expect_rel(number(e, "nuAir"), 1.48e-5);
+  expect_rel(number(e, "sigma"), 0.07);
+  expect_rel(number(e, "flowRate"), g.v0 * g.h0);
+  expect_rel(number(e, "maxCo"), s.foam.courant);
+  expect_rel(number(e, "maxAlphaCo"), s.foam.courant);
+  // Samples at the scene's interval, the end a whole number of them.
+  const double interval = number(e, "sampleInterval");
+  expect_rel(interval, s.probes.interval);
+  expect_rel(number(e, "endTime"), number(e, "nSamples") * interval);
+  EXPECT_LE(std::abs(number(e, "endTime") - s.run.end_time), 0.5 * interval);
+  EXPECT_LT(number(e, "deltaT"), interval);
+  for (double t : list(e, "snapshotTimes")) EXPECT_NEAR(t / interval, std::round(t / interval), 1e-6) << t;
+  EXPECT_EQ(list(e, "snapshotTimes").size(), s.run.snapshot_times.size());
+  // The mesh: square cells of [foam] cell up to yFine, which covers the
+  // water and its bulk run-up; above it each row at most 1.1 times the one
+  // below, the top one at most 10 cells tall.
+  const double dx = s.foam.cell, head = g.v0 * g.v0 / (2. * s.fluid.g);
+  const auto edges = list(e, "yEdges");
+  const double y_fine = number(e, "yFine");
+  ASSERT_EQ(edges.size(), number(e, "ny") + 1);
+  EXPECT_EQ(number(e, "nx"), std::round(g.L / dx));
+  EXPECT_EQ(number(e, "nCells"), number(e, "nx") * number(e, "ny"));
+  EXPECT_EQ(number(e, "nyWater") + number(e, "nyAir"), number(e, "ny"));
+  EXPECT_EQ(edges.front(), 0.);
+  expect_rel(edges.back(), g.height);
+  EXPECT_GE(y_fine, std::min(g.height, g.h0 + std::max(g.h0, head)) - 1e-9);
+  EXPECT_LT(y_fine, g.h0 + std::max(g.h0, head) + dx);
+  for (std::size_t j = 1; j < edges.size(); ++j) {
+    const double h = edges[j] - edges[j - 1];
+    if (edges[j] <= y_fine + 1e-9) {
+      EXPECT_NEAR(h, dx, 1e-9) << "row " << j;
+    } else {
+      EXPECT_GE(h, dx * (1. - 1e-9)) << "row " << j;
+      EXPECT_LE(h, 1.1 * (edges[j - 1] - edges[j - 2]) * (1. + 1e-9)) << "row " << j;
+      EXPECT_LE(h, 10. * dx * (1. + 1e-9)) << "row " << j;
+    }
+  }
+  EXPECT_NEAR(edges[static_cast<std::size_t>(number(e, "nyWater"))], g.h0, 1e-9);
+  // Gauges: the scene's x, read in the column of cells holding each.
+  const auto gx = list(e, "gaugeX"), cx = list(e, "gaugeCellX");
+  ASSERT_EQ(gx.size(), s.probes.gauges.size());
+  ASSERT_EQ(cx.size(), gx.size());
+  for (std::size_t k = 0; k < gx.size(); ++k) {
+    expect_rel(gx[k], s.probes.gauges[k]);
+    EXPECT_LE(std::abs(cx[k] - gx[k]), 0.5 * dx + 1e-9);
+  }
+  // Run checks: the pressure band from the hydrostatic and dynamic scales.
+  const double scale = s.fluid.rho0 * s.fluid.g * g.height + s.fluid.rho0 * g.v0 * g.v0;
+  expect_rel(number(e, "checkPressureMax"), s.checks.pressure_max * scale);
+  expect_rel(number(e, "checkPressureMin"), -s.checks.pressure_max * scale);
+  expect_rel(number(e, "checkCourantMax"), s.checks.courant_max);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LongScene, ::testing::Values("long-fr0.1.toml", "long-fr2.86.toml"));
+
+TEST(FoamSettings, LongTermMeshSizes) {
+  // Fr = 0.1: 6 m x 1 m of square 0.01 m cells; Fr = 2.86: 8 m x 10 m, square
+  // 0.02 m cells to 2.56 m, graded above: 89,200 cells instead of 200,000.
+  const auto fr01 = entries(case_settings(scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr0.1.toml")));
+  EXPECT_EQ(number(fr01, "nCells"), 60000);
+  EXPECT_EQ(fr01.at("airGrading"), "1");
+  const auto fr286 = entries(case_settings(scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr2.86.toml")));
+  EXPECT_EQ(number(fr286, "nCells"), 89200);
+  expect_rel(number(fr286, "yFine"), 2.56);
+}
+
+TEST(FoamSettings, InflowNeedsTheIncompressibleCase) {
+  scene::Scene s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml");
+  s.physics.inflow = true;
+  scene::validate(s);
+  try {
+    (void)case_settings(s);
+    FAIL() << "an inflow in the compressible case was accepted";
+  } catch (const scene::SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("[physics] inflow = true"), std::string::npos) << err.what();
+  }
+  scene::Scene l = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr0.1.toml");
+  l.physics.inflow = false;
+  scene::validate(l);
+  try {
+    (void)case_settings(l);
+    FAIL() << "an incompressible case without inflow was accepted";
+  } catch (const scene::SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("inflow = true"), std::string::npos) << err.what();
+  }
+}
 
 TEST(FoamSettings, EndAndTimeStepOverridesChangeOnlyTheCase) {
   const std::string scene_file = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
