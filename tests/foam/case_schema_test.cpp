@@ -2,7 +2,9 @@
 /// \brief The OpenFOAM template keeps the schema's names literally: every
 ///        function object the reader relies on is a dictionary of
 ///        system/sampling, controlDict pulls in the sampling and the snapshot
-///        functions, and Allrun writes the COMPLETE marker the reader parses.
+///        functions, and Allrun writes the COMPLETE marker the reader parses;
+///        the same for the incompressible files (incompressible/), which
+///        Allrun lays over the template when caseSettings' solver says so.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -24,18 +26,38 @@ std::string text_of(const std::string& rel) {
 }
 }  // namespace
 
-TEST(CaseSchema, SamplingDefinesEveryFunctionObjectTheReaderUses) {
-  const std::string sampling = text_of("foam_case/system/sampling");
-  for (const auto& fo : schema::sampling) {
+namespace {
+template <std::size_t N>
+void expect_dictionaries(const std::string& file, const schema::FunctionObject (&fos)[N]) {
+  const std::string sampling = text_of(file);
+  for (const auto& fo : fos) {
     const std::regex dict("(^|\\n)" + std::string(fo.name) + "\\s*\\n\\s*\\{");
-    EXPECT_TRUE(std::regex_search(sampling, dict)) << fo.name << " is not a dictionary of system/sampling";
+    EXPECT_TRUE(std::regex_search(sampling, dict)) << fo.name << " is not a dictionary of " << file;
   }
+}
+void expect_pulls_in_sampling(const std::string& file, const char* application) {
+  const std::string cd = text_of(file);
+  EXPECT_NE(cd.find("sampling"), std::string::npos) << file;
+  EXPECT_NE(cd.find(std::string("$") + schema::key::snapshotFunctions), std::string::npos) << file;
+  EXPECT_TRUE(std::regex_search(cd, std::regex(std::string("\\napplication\\s+") + application + ";"))) << file;
+}
+}  // namespace
+
+TEST(CaseSchema, SamplingDefinesEveryFunctionObjectTheReaderUses) {
+  expect_dictionaries("foam_case/system/sampling", schema::sampling);
+  expect_dictionaries("foam_case/incompressible/system/sampling", schema::sampling_incompressible);
 }
 
 TEST(CaseSchema, ControlDictPullsInSamplingAndSnapshots) {
-  const std::string cd = text_of("foam_case/system/controlDict");
-  EXPECT_NE(cd.find("sampling"), std::string::npos);
-  EXPECT_NE(cd.find(std::string("$") + schema::key::snapshotFunctions), std::string::npos);
+  expect_pulls_in_sampling("foam_case/system/controlDict", schema::compressible_solver);
+  expect_pulls_in_sampling("foam_case/incompressible/system/controlDict", schema::incompressible_solver);
+}
+
+TEST(CaseSchema, AllrunRunsTheSolverCaseSettingsNames) {
+  const std::string allrun = text_of("foam_case/Allrun");
+  EXPECT_NE(allrun.find(std::string("$1 == \"") + schema::key::solver + "\""), std::string::npos);
+  EXPECT_NE(allrun.find(std::string(schema::incompressible_solver) + ")"), std::string::npos);
+  EXPECT_NE(allrun.find("$template/incompressible/"), std::string::npos);
 }
 
 TEST(CaseSchema, AllrunWritesTheCompleteMarker) {
