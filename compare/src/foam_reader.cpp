@@ -256,6 +256,28 @@ double get(const std::map<std::string, std::string, std::less<>>& e, std::string
   return *v;
 }
 
+/// The numbers of a one-line list entry 'key (a b c);' of an OpenFOAM
+/// dictionary (the first line whose first word is key).
+std::vector<double> list_entry(const fs::path& f, std::string_view key) {
+  std::ifstream in(f);
+  if (!in) throw ReadError(f.string() + ": missing or unreadable");
+  for (std::string s; std::getline(in, s);) {
+    std::vector<std::string> w = words(s.substr(0, s.find("//")));
+    if (w.empty() || w[0] != key) continue;
+    std::vector<double> v;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      std::string x = w[i];
+      if (!x.empty() && x.back() == ';') x.pop_back();
+      if (x.empty()) continue;
+      const auto n = number(x);
+      if (!n) throw ReadError(f.string() + ": " + std::string(key) + ": '" + x + "' is not a number");
+      v.push_back(*n);
+    }
+    return v;
+  }
+  throw ReadError(f.string() + ": no list " + std::string(key));
+}
+
 /// The internal field of an ASCII volScalarField file ("uniform v" gives n copies).
 std::vector<double> internal_field(const fs::path& f, std::size_t n) {
   std::ifstream in(f);
@@ -327,6 +349,26 @@ std::vector<double> probe_heights(const Table& t) {
   return ys;
 }
 
+/// The (x, y) of each probe location of a probes file's header, as
+/// probe_heights.
+std::vector<std::pair<double, double>> probe_points(const Table& t) {
+  std::vector<std::pair<double, double>> xy;
+  for (const auto& c : t.comments)
+    if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(xy.size()) && number(c[2]) && number(c[3]))
+      xy.emplace_back(*number(c[2]), *number(c[3]));
+  if (xy.empty()) throw ReadError(t.file + ": no probe locations in the header");
+  check_width(t, 1 + xy.size());
+  return xy;
+}
+
+/// The cell of a column (edges ascending) that holds y: its index, or the
+/// number of cells when none does.
+std::size_t cell_of(const std::vector<double>& edges, double y) {
+  const auto it = std::upper_bound(edges.begin(), edges.end(), y);
+  if (it == edges.begin() || it == edges.end()) return edges.size() - 1;
+  return static_cast<std::size_t>(it - edges.begin()) - 1;
+}
+
 /// The columns of a probes file: t and every probe.
 std::vector<std::size_t> all_columns(std::size_t n_probes) {
   std::vector<std::size_t> cols(1 + n_probes);
@@ -356,12 +398,20 @@ Record read_foam(const fs::path& case_dir) {
   if (!ct) throw ReadError(complete.string() + ": no CT line");
   r.ct_s = *ct;
 
-  // The case's numbers.
+  // The case's numbers. compressibleInterFoam runs at a fixed step dt, its
+  // probes every probeEvery steps and its other series every step; interFoam
+  // (solver interFoam) adapts its step and samples everything at whole
+  // sampleInterval, so that is its rows' spacing dt, and its last sample is
+  // at endTime.
   const fs::path cs_file = case_dir / "system" / "caseSettings";
   const auto cs = entries(cs_file);
-  const double pAmb = get(cs, schema::key::pAmb, cs_file), dt = get(cs, schema::key::deltaT, cs_file);
+  const auto solver = cs.find(schema::key::solver);
+  const bool inco = solver != cs.end() && solver->second == schema::incompressible_solver;
+  const double pAmb = get(cs, schema::key::pAmb, cs_file);
+  const double dt = get(cs, inco ? schema::key::sampleInterval : schema::key::deltaT, cs_file);
   const double end = get(cs, schema::key::endTime, cs_file), zThick = get(cs, schema::key::zThick, cs_file);
-  const double interval = get(cs, schema::key::probeEvery, cs_file) * dt;
+  const double interval = inco ? dt : get(cs, schema::key::probeEvery, cs_file) * dt;
+  const double end_gap = inco ? 0. : interval;  // how far before endTime a series may end
   const double tol = 1e-3 * dt;
   const fs::path pp = case_dir / "postProcessing";
   if (!fs::is_directory(pp)) throw ReadError(pp.string() + ": missing folder");
@@ -378,7 +428,7 @@ Record read_foam(const fs::path& case_dir) {
         return all_columns(ys.size());
       },
       tol);
-  check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, interval, end);
+  check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, end_gap, end);
   // A restart: the series are joined, but compressibleInterFoam keeps state
   // that the time folders do not hold (the alpha source dgdt and the old-time
   // copies of rho, alpha.air, the phase densities and K, made afresh on
@@ -387,7 +437,7 @@ Record read_foam(const fs::path& case_dir) {
   for (const auto& d : fs::directory_iterator(pp / schema::wall_probes.name))
     if (const auto t = number(d.path().filename().string()); d.is_directory() && t) starts.push_back(*t);
   std::sort(starts.begin(), starts.end());
-  if (starts.size() > 1) {
+  if (starts.size() > 1 && !inco) {
     std::string at;
     for (std::size_t k = 1; k < starts.size(); ++k) {
       char b[32];
@@ -400,11 +450,11 @@ Record read_foam(const fs::path& case_dir) {
                          "case); run from t = 0 for reference results");
   }
 
-  // Per-step series, by header names (a parallel fieldMinMax has processor
-  // columns), each checked to cover the run.
+  // Per-step (interFoam: per-sample) series, by header names (a parallel
+  // fieldMinMax has processor columns), each checked to cover the run.
   auto per_step = [&](const foam::schema::FunctionObject& fo, auto pick) {
     auto rows = series(pp, fo.name, fo.file, pick, tol);
-    check_covers(rows, (pp / fo.name).string(), dt, dt, interval, end);
+    check_covers(rows, (pp / fo.name).string(), dt, dt, end_gap, end);
     return rows;
   };
   auto one_column = [](const char* name) {
@@ -417,16 +467,29 @@ Record read_foam(const fs::path& case_dir) {
   });
   const auto force = per_step(schema::wall_force, one_column("pressure_x"));
   const auto volume = per_step(schema::water_volume, one_column("volIntegratealpha.water"));
-  const auto mass = per_step(schema::water_mass, one_column("weightedVolIntegratealpha.water"));
-  r.steps = static_cast<long>(minmax.size());
+  // interFoam's water is incompressible: its mass is rho0 times the volume (no series)
+  const auto mass = inco ? std::vector<std::vector<double>>{}
+                         : per_step(schema::water_mass, one_column("weightedVolIntegratealpha.water"));
+  r.steps = static_cast<long>(minmax.size());  // interFoam: from its log, below
 
-  // Run-up and the water at the cavitation floor (cases written with them:
-  // caseSettings holds fieldEvery).
-  std::vector<std::vector<double>> column;
-  std::vector<double> column_y;
-  std::vector<std::pair<double, double>> floor_area;  // (t, area)
+  // The y of the cell edges of a column: interFoam cases list them (graded
+  // rows above the water), a compressibleInterFoam case has square cells.
   const double cell = get(cs, schema::key::cell, cs_file);
-  if (cs.contains(schema::key::fieldEvery)) {
+  std::vector<double> edges;
+  if (inco) {
+    edges = list_entry(cs_file, schema::key::yEdges);
+    if (edges.size() < 2 || !std::is_sorted(edges.begin(), edges.end()) ||
+        std::adjacent_find(edges.begin(), edges.end()) != edges.end())
+      throw ReadError(cs_file.string() + ": " + schema::key::yEdges + " does not rise from cell to cell");
+  }
+
+  // Run-up (cases written with the wall column: interFoam ones, and
+  // compressibleInterFoam ones whose caseSettings holds fieldEvery) and the
+  // water at the cavitation floor (compressibleInterFoam).
+  std::vector<std::vector<double>> column;
+  std::vector<double> column_y, column_top;
+  std::vector<std::pair<double, double>> floor_area;  // (t, area)
+  if (inco || cs.contains(schema::key::fieldEvery)) {
     column = series(
         pp, schema::wall_column.name, schema::wall_column.file,
         [&](const Table& t) {
@@ -434,7 +497,19 @@ Record read_foam(const fs::path& case_dir) {
           return all_columns(column_y.size());
         },
         tol);
-    check_covers(column, (pp / schema::wall_column.name).string(), interval, dt, interval, end);
+    check_covers(column, (pp / schema::wall_column.name).string(), interval, dt, end_gap, end);
+    for (double y : column_y) {
+      if (!inco) {
+        column_top.push_back(y + 0.5 * cell);
+        continue;
+      }
+      const std::size_t j = cell_of(edges, y);
+      if (j + 1 >= edges.size())
+        throw ReadError((pp / schema::wall_column.name).string() + ": a probe outside the mesh's column");
+      column_top.push_back(edges[j + 1]);
+    }
+  }
+  if (!inco && cs.contains(schema::key::fieldEvery)) {
     const double pMin = get(cs, schema::key::pMin, cs_file);
     const auto n_cells = static_cast<std::size_t>(get(cs, "nCells", cs_file));
     const double at_floor = pMin * (1. + 1e-6) + 1e-6;
@@ -454,6 +529,47 @@ Record read_foam(const fs::path& case_dir) {
     if (floor_area.size() < 2) throw ReadError(case_dir.string() + ": no time folder holds p and alpha.water (floorFields)");
   }
 
+  // Water-depth gauges (interFoam cases with [probes] gauges): alpha.water in
+  // every cell of the column at each gauge; the depth is the sum of alpha
+  // times the cell's height. gauge_cells[k] holds (probe column, cell height)
+  // of gauge k.
+  std::vector<std::vector<double>> gauges;
+  std::vector<std::vector<std::pair<std::size_t, double>>> gauge_cells;
+  if (inco) r.gauge_x = list_entry(cs_file, schema::key::gaugeX);
+  if (!r.gauge_x.empty()) {
+    const std::vector<double> cell_x = list_entry(cs_file, "gaugeCellX");
+    if (cell_x.size() != r.gauge_x.size())
+      throw ReadError(cs_file.string() + ": gaugeCellX and gaugeX differ in length");
+    const std::string what = (pp / schema::water_gauges.name).string();
+    std::vector<std::pair<double, double>> points;
+    gauges = series(
+        pp, schema::water_gauges.name, schema::water_gauges.file,
+        [&](const Table& t) {
+          points = probe_points(t);
+          return all_columns(points.size());
+        },
+        tol);
+    check_covers(gauges, what, interval, dt, end_gap, end);
+    gauge_cells.resize(r.gauge_x.size());
+    for (std::size_t k = 0; k < r.gauge_x.size(); ++k) {
+      std::vector<bool> seen(edges.size() - 1, false);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (std::abs(points[i].first - cell_x[k]) > 1e-6 * std::max(1., std::abs(cell_x[k]))) continue;
+        const std::size_t j = cell_of(edges, points[i].second);
+        if (j + 1 >= edges.size() || seen[j])
+          throw ReadError(what + ": probe " + std::to_string(i) + " is outside the column or its cell's second probe");
+        seen[j] = true;
+        gauge_cells[k].emplace_back(1 + i, edges[j + 1] - edges[j]);
+      }
+      if (std::find(seen.begin(), seen.end(), false) != seen.end()) {
+        char b[96];
+        std::snprintf(b, sizeof b, ": the gauge at x = %g m does not probe every cell of its column", r.gauge_x[k]);
+        throw ReadError(what + b);
+      }
+    }
+    r.gauge_depth.assign(r.gauge_x.size(), {});
+  }
+
   r.probe.assign(r.heights.size(), {});
   for (const auto& row : probes) {
     const double t = row[0];
@@ -465,14 +581,25 @@ Record read_foam(const fs::path& case_dir) {
     r.p_max_y.push_back(m[3]);
     r.wall_force.push_back(nearest(force, t, dt, (pp / schema::wall_force.name).string())[1] / zThick);
     r.water_volume.push_back(nearest(volume, t, dt, (pp / schema::water_volume.name).string())[1] / zThick);
-    r.water_mass.push_back(nearest(mass, t, dt, (pp / schema::water_mass.name).string())[1] / zThick);
+    if (!inco)
+      r.water_mass.push_back(nearest(mass, t, dt, (pp / schema::water_mass.name).string())[1] / zThick);
     if (!column.empty()) {
       // the top of the highest cell of the wall's column that is water (alpha >= 0.5)
       const auto& alpha = nearest(column, t, dt, (pp / schema::wall_column.name).string());
       double top = 0.;
       for (std::size_t k = 0; k < column_y.size(); ++k)
-        if (alpha[1 + k] >= 0.5) top = std::max(top, column_y[k] + 0.5 * cell);
+        if (alpha[1 + k] >= 0.5) top = std::max(top, column_top[k]);
       r.runup.push_back(top);
+    }
+    if (!gauges.empty()) {
+      const auto& alpha = nearest(gauges, t, dt, (pp / schema::water_gauges.name).string());
+      for (std::size_t k = 0; k < gauge_cells.size(); ++k) {
+        double depth = 0.;
+        for (const auto& [col, dy] : gauge_cells[k]) depth += std::clamp(alpha[col], 0., 1.) * dy;
+        r.gauge_depth[k].push_back(depth);
+      }
+    }
+    if (!floor_area.empty()) {
       // the area at the floor between the field writes (NaN outside them)
       double area = kNaN;
       for (std::size_t k = 0; k + 1 < floor_area.size(); ++k)
@@ -508,28 +635,40 @@ Record read_foam(const fs::path& case_dir) {
   const auto cd = entries(case_dir / "system" / "controlDict");
   const auto app = cd.find("application");
   char b[160];
-  std::snprintf(b, sizeof b, "%s, cells %g m, dt %.3g s, %d rank%s",
-                app == cd.end() ? "OpenFOAM" : app->second.c_str(), cell, dt,
-                static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
+  if (inco) {
+    const auto co = cs.find("maxCo");
+    std::snprintf(b, sizeof b, "%s, cells %g m near the water, adaptive dt (Courant %s), %d rank%s",
+                  app == cd.end() ? "OpenFOAM" : app->second.c_str(), cell,
+                  co == cs.end() ? "?" : co->second.c_str(), static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
+  } else {
+    std::snprintf(b, sizeof b, "%s, cells %g m, dt %.3g s, %d rank%s",
+                  app == cd.end() ? "OpenFOAM" : app->second.c_str(), cell, dt,
+                  static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
+  }
   r.settings = b;
 
   // Computing time at each sample: the solver log's ExecutionTime after each
   // "Time =" line. Left empty when the log is absent or does not cover the
-  // series (a restarted run logs only its last part).
+  // series (a restarted run logs only its last part). interFoam's steps are
+  // those of its log (its series are per sample).
+  if (inco) r.steps = 0;
+  const double match = inco ? tol : 0.5 * dt;  // a log time is a sample's within this
   if (app != cd.end()) {
     std::ifstream log(case_dir / ("log." + app->second));
     std::vector<std::pair<double, double>> clock;  // (t, execution time)
     std::optional<double> t_now;
     for (std::string line; log && std::getline(log, line);) {
       const auto w = words(line);
-      if (w.size() == 3 && w[0] == "Time" && w[1] == "=") t_now = number(w[2]);
-      else if (t_now && w.size() >= 3 && w[0] == "ExecutionTime" && w[1] == "=")
+      if (w.size() == 3 && w[0] == "Time" && w[1] == "=") {
+        t_now = number(w[2]);
+        if (inco) ++r.steps;
+      } else if (t_now && w.size() >= 3 && w[0] == "ExecutionTime" && w[1] == "=")
         if (const auto e = number(w[2])) clock.emplace_back(*t_now, *e);
     }
     std::size_t j = 0;
     for (double t : r.t) {
-      while (j + 1 < clock.size() && clock[j].first < t - 0.5 * dt) ++j;
-      if (j >= clock.size() || std::abs(clock[j].first - t) > 0.5 * dt) {
+      while (j + 1 < clock.size() && clock[j].first < t - match) ++j;
+      if (j >= clock.size() || std::abs(clock[j].first - t) > match) {
         r.ct.clear();
         break;
       }
