@@ -33,3 +33,25 @@ gtest_discover_tests(case_schema_test PROPERTIES LABELS unit)
 add_test(NAME foam_check_log
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_log.sh ${_impact_root})
 set_tests_properties(foam_check_log PROPERTIES LABELS unit)
+
+# The incompressible case (interFoam, the inlet at x = 0): Allrun on the tiny
+# long-term scene (about 10 s), then the physics of the run and the reader's
+# refusals. Always registered: without OpenFOAM the run and the tests report
+# as skipped.
+set(_inflow_scene "${CMAKE_CURRENT_SOURCE_DIR}/long-tiny.toml")
+set(_inflow_run "${CMAKE_CURRENT_BINARY_DIR}/runs/inflow")
+add_test(NAME foam_case_inflow_run
+  COMMAND bash ${_impact_root}/tests/needs.sh interFoam blockMesh setExprBoundaryFields --
+          bash -c "rm -rf \"$1\" && \"$0\" \"$2\" --out \"$1\""
+          ${_impact_root}/foam_case/Allrun ${_inflow_run} ${_inflow_scene})
+set_tests_properties(foam_case_inflow_run PROPERTIES
+  FIXTURES_SETUP foam_inflow LABELS foam ENVIRONMENT "${_foam_env}"
+  TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+add_executable(test_case_inflow test_case_inflow.cpp)
+target_link_libraries(test_case_inflow PRIVATE impact::compare GTest::gtest_main impact::warnings)
+target_compile_definitions(test_case_inflow PRIVATE
+  INFLOW_RUN_DIR="${_inflow_run}" INFLOW_SCENE="${_inflow_scene}" NEEDS_SH="${_impact_root}/tests/needs.sh")
+gtest_add_tests(TARGET test_case_inflow TEST_LIST _inflow_tests)
+set_tests_properties(${_inflow_tests} PROPERTIES
+  LABELS foam FIXTURES_REQUIRED foam_inflow SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
