@@ -107,6 +107,10 @@ struct Tolerances {
   /// [short_term] impulse, runup, mean (SPH against OpenFOAM, relative) and
   /// mass (OpenFOAM's water-mass drift, relative)
   std::vector<std::pair<std::string, double>> short_term;
+  /// [long_term] h1, speed, force (each solver's reflected bore against the
+  /// shallow-water jump, relative) and runup (the largest run-up, SPH against
+  /// OpenFOAM, relative)
+  std::vector<std::pair<std::string, double>> long_term;
 };
 
 Tolerances read_tolerances(const fs::path& file) {
@@ -123,8 +127,8 @@ Tolerances read_tolerances(const fs::path& file) {
   }
   for (auto&& [k, v] : tol) {
     const std::string key(k.str());
-    if (key != "very_short" && key != "wall_agreement" && key != "short_term")
-      throw ReadError(tf + ": unknown table [" + key + "] (known: very_short, wall_agreement, short_term)");
+    if (key != "very_short" && key != "wall_agreement" && key != "short_term" && key != "long_term")
+      throw ReadError(tf + ": unknown table [" + key + "] (known: very_short, wall_agreement, short_term, long_term)");
     if (!v.is_table()) throw ReadError(tf + ": " + key + " = " + shown(v) + ": must be a table [" + key + "]");
   }
   if (tol.empty())
@@ -190,6 +194,16 @@ Tolerances read_tolerances(const fs::path& file) {
       t.short_term.emplace_back(k, limit(node, w + k));
     }
     if (t.short_term.empty()) throw ReadError(tf + ": [short_term]: no tolerance (expected impulse, runup, mean, mass)");
+  }
+  if (const toml::table* lt = tol["long_term"].as_table()) {
+    const std::string w = tf + ": [long_term] ";
+    for (auto&& [key, node] : *lt) {
+      const std::string k(key.str());
+      if (k != "h1" && k != "speed" && k != "force" && k != "runup")
+        throw ReadError(w + k + ": unknown key (allowed: h1, speed, force, runup)");
+      t.long_term.emplace_back(k, limit(node, w + k));
+    }
+    if (t.long_term.empty()) throw ReadError(tf + ": [long_term]: no tolerance (expected h1, speed, force, runup)");
   }
   return t;
 }
@@ -315,6 +329,25 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against t = 0: relative change",
                       c.number(c.rows.back(), "t"));
         record(fmt_row(dir, "series_foam.csv", d), rel(m1, m0), lim);
+      }
+    }
+    if (!tol.long_term.empty()) {
+      const Csv c = read_csv(dir / "long_term.csv");
+      auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+      for (const auto& [k, lim] : tol.long_term) {
+        if (k == "runup") {
+          double a = std::nan(""), b = std::nan("");
+          for (const auto& r : c.rows) (r[c.col("solver")] == "sph" ? a : b) = c.number(r, "runup_m");
+          record(fmt_row(dir, "long_term.csv", "largest run-up: |sph - foam| / foam"), rel(a, b), lim);
+          continue;
+        }
+        const char* col = k == "h1" ? "h1_m" : k == "speed" ? "bore_speed_mps" : "wall_force_npm";
+        const char* ref = k == "h1" ? "h1_theory_m" : k == "speed" ? "bore_speed_theory_mps" : "ref_force_npm";
+        if (c.rows.empty()) record(fmt_row(dir, "long_term.csv", "no rows"), std::nan(""), lim);
+        for (const auto& r : c.rows) {
+          const std::string d = r[c.col("solver")] + " " + k + " against the shallow-water jump: |measured / theory - 1|";
+          record(fmt_row(dir, "long_term.csv", d), rel(c.number(r, col), c.number(r, ref)), lim);
+        }
       }
     }
   }
