@@ -3,7 +3,7 @@
 # through `Allrun --quick` in a temporary folder.
 get_filename_component(_impact_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 # Always registered: without OpenFOAM or gnuplot they report as skipped.
-foreach(_t tiny tiny_short allrun_quick)
+foreach(_t tiny tiny_short tiny_long allrun_quick)
   add_test(NAME regression_${_t}
     COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh gnuplot --
             bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${_t}.sh ${_impact_root} ${PROJECT_BINARY_DIR})
