@@ -222,7 +222,10 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
   };
 
   for (const fs::path& dir : dirs) {
-    if (!tol.very_short.empty()) {
+    // A long-term scene's folder has long_term.csv and none of the acoustic
+    // tables: each table of tolerances applies to the folders that have it.
+    const bool long_term = fs::exists(dir / "long_term.csv");
+    if (!long_term && !tol.very_short.empty()) {
       const Csv c = read_csv(dir / "very_short.csv");
       auto selected = [&](double st) {
         if (tol.sts.empty()) return true;
@@ -260,7 +263,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         if (n == 0) record(fmt_row(dir, "very_short.csv", "no rows for " + k), std::nan(""), lim);
       }
     }
-    if (!tol.wall_agreement.empty()) {
+    if (!long_term && !tol.wall_agreement.empty()) {
       const Csv c = read_csv(dir / "wall_agreement.csv");
       for (const auto& tp : tol.wall_agreement) {
         const std::string& w = tp.window;
@@ -281,7 +284,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);
       }
     }
-    for (const auto& [k, lim] : tol.short_term) {
+    for (const auto& [k, lim] : long_term ? decltype(tol.short_term){} : tol.short_term) {
       auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
       if (k == "impulse") {  // the bed probe (first row), over the longest window
         const Csv c = read_csv(dir / "wall_impulse.csv");
@@ -331,7 +334,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         record(fmt_row(dir, "series_foam.csv", d), rel(m1, m0), lim);
       }
     }
-    if (!tol.long_term.empty()) {
+    if (long_term && !tol.long_term.empty()) {
       const Csv c = read_csv(dir / "long_term.csv");
       auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
       for (const auto& [k, lim] : tol.long_term) {
