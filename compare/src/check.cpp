@@ -1,9 +1,11 @@
 /// \file check.cpp
 #include "impact/compare/check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -185,26 +187,25 @@ Tolerances read_tolerances(const fs::path& file) {
       }
     }
   }
-  if (const toml::table* st = tol["short_term"].as_table()) {
-    const std::string w = tf + ": [short_term] ";
-    for (auto&& [key, node] : *st) {
+  // [short_term] and [long_term]: named relative limits
+  auto named_limits = [&](const char* table, std::initializer_list<const char*> keys) {
+    std::vector<std::pair<std::string, double>> out;
+    const toml::table* tt = tol[table].as_table();
+    if (!tt) return out;
+    std::string allowed;
+    for (const char* k : keys) allowed += std::string(allowed.empty() ? "" : ", ") + k;
+    const std::string w = tf + ": [" + table + "] ";
+    for (auto&& [key, node] : *tt) {
       const std::string k(key.str());
-      if (k != "impulse" && k != "runup" && k != "mean" && k != "mass")
-        throw ReadError(w + k + ": unknown key (allowed: impulse, runup, mean, mass)");
-      t.short_term.emplace_back(k, limit(node, w + k));
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; }))
+        throw ReadError(w + k + ": unknown key (allowed: " + allowed + ")");
+      out.emplace_back(k, limit(node, w + k));
     }
-    if (t.short_term.empty()) throw ReadError(tf + ": [short_term]: no tolerance (expected impulse, runup, mean, mass)");
-  }
-  if (const toml::table* lt = tol["long_term"].as_table()) {
-    const std::string w = tf + ": [long_term] ";
-    for (auto&& [key, node] : *lt) {
-      const std::string k(key.str());
-      if (k != "h1" && k != "speed" && k != "force" && k != "runup")
-        throw ReadError(w + k + ": unknown key (allowed: h1, speed, force, runup)");
-      t.long_term.emplace_back(k, limit(node, w + k));
-    }
-    if (t.long_term.empty()) throw ReadError(tf + ": [long_term]: no tolerance (expected h1, speed, force, runup)");
-  }
+    if (out.empty()) throw ReadError(tf + ": [" + table + "]: no tolerance (expected " + allowed + ")");
+    return out;
+  };
+  t.short_term = named_limits("short_term", {"impulse", "runup", "mean", "mass"});
+  t.long_term = named_limits("long_term", {"h1", "speed", "force", "runup"});
   return t;
 }
 
