@@ -13,6 +13,14 @@ r="$tmp/results"
 fail() { echo "FAIL: $*"; exit 1; }
 grep -q "^## Very short term" "$r/REPORT.md" || fail "REPORT.md has no very-short section"
 header() { [ "$(head -n 1 "$1")" = "$2" ] || fail "$1: header '$(head -n 1 "$1")', expected '$2'"; }
+pngs() {  # DIR NAME...: each DIR/figures/NAME.png a PNG with something drawn
+    local d=$1 png f; shift
+    for png in "$@"; do
+        f="$d/figures/$png.png"
+        [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$f is not a PNG"
+        [ "$(stat -c %s "$f")" -gt 10000 ] || fail "$f is nearly empty"
+    done
+}
 for scene in impact-c1400 impact-c700; do
     d="$r/$scene"
     header "$d/very_short.csv" "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s"
@@ -27,7 +35,7 @@ for scene in impact-c1400 impact-c700; do
     done
     # Run-up at the end for both solvers, above the still-water level
     tail -n 1 "$d/runup.csv" | awk -F, '{ exit !($2 > 0.5 && $3 > 0.5) }' || fail "$d/runup.csv: no run-up above h0 at the end"
-    header "$d/long_term.csv" "fr,regime,runup_m,h1_m,bore_speed_mps,wall_force_npm,ref_force_npm,status"
+    [ ! -e "$d/long_term.csv" ] || fail "$d/long_term.csv: an acoustic scene has no long-term table"
     for s in sph foam acoustic; do
         head -n 1 "$d/wall_pressure_$s.csv" | grep -q '^t,y=' || fail "$d/wall_pressure_$s.csv: no t,y=... header"
     done
@@ -36,10 +44,22 @@ for scene in impact-c1400 impact-c700; do
         n=$(awk -F, -v s="$s" '$1 == s && $4 + 0 > 0 && $5 + 0 > 0 && $6 != "" { n++ } END { print n + 0 }' "$d/very_short.csv")
         [ "$n" -ge 2 ] || fail "$d/very_short.csv: $n complete rows for $s"
     done
-    for png in wall_pressure field_peak field_0.0003 field_0.0005 field_0.009 field_0.01 short_term; do
-        f="$d/figures/$png.png"
-        [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$f is not a PNG"
-        [ "$(stat -c %s "$f")" -gt 10000 ] || fail "$f is nearly empty"
+    pngs "$d" wall_pressure field_peak field_0.0003 field_0.0005 field_0.009 field_0.01 short_term
+done
+# The long-term scenes (to 0.5 s with --quick): one row per solver, the
+# energy budget, the gauges and the run-up, and their figures.
+grep -q "^## Long term" "$r/REPORT.md" || fail "REPORT.md has no long-term section"
+for scene in long-fr0.1 long-fr2.86; do
+    d="$r/$scene"
+    header "$d/long_term.csv" "solver,fr,regime,runup_m,runup_t_s,h1_m,h1_theory_m,bore_speed_mps,bore_speed_theory_mps,wall_force_npm,ref_force_npm,ct_s,status"
+    for s in sph foam; do
+        n=$(awk -F, -v s="$s" '$1 == s && $4 + 0 > 0 && $10 + 0 > 0 { n++ } END { print n + 0 }' "$d/long_term.csv")
+        [ "$n" -eq 1 ] || fail "$d/long_term.csv: no run-up and wall force for $s"
     done
+    header "$d/energy.csv" "t,kinetic,potential,elastic,inflow,removed,dissipated"
+    header "$d/runup.csv" "t,sph_m,foam_m"
+    head -n 1 "$d/gauges.csv" | grep -q '^solver,t,x=' || fail "$d/gauges.csv: no solver,t,x=... header"
+    [ ! -e "$d/very_short.csv" ] || fail "$d/very_short.csv: a long-term scene has no acoustic tables"
+    pngs "$d" long_term energy flow_0.5
 done
 echo "Allrun --quick: report, tables and figures present"
