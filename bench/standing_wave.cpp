@@ -6,11 +6,12 @@
 ///        energy decays as exp(-4 nu k^2 t)) gives a loss per period of
 ///        4 nu k^2 T, 4e-5 for water: the rest is the scheme's.
 ///
-///   standing_wave [periods]    (prints one row per scheme variant)
+///   standing_wave [periods [first]]   (one row per scheme variant, from variant `first` on)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct Variant {
   const char* name;
   bool hydrostatic_diffusion;
   scene::Front front;
+  bool shift_all = false;  ///< [physics] shifting with [sph] shifting_scope = "all"
 };
 
 /// The tank: water 0 <= x <= kLength under the surface H + a cos(k x) at
@@ -67,14 +69,19 @@ int main(int argc, char** argv) {
   std::printf("standing wave: tank %.2f m, depth %.2f m, amplitude %.3f m, d0 %.3f m; period %.4f s; "
               "viscous loss per period 4 nu k^2 T = %.2e\n",
               kLength, kDepth, kAmplitude, kD0, T, 4. * nu * k * k * T);
-  std::printf("%-40s %10s %12s %14s %8s\n", "variant", "periods", "amplitude", "energy loss", "CT [s]");
+  std::printf("%-48s %10s %12s %14s %8s\n", "variant", "periods", "amplitude", "energy loss", "CT [s]");
   const Variant variants[] = {
       {"paper (xi = 0.1, front none)", false, scene::Front::none},
       {"+ hydrostatic diffusion", true, scene::Front::none},
       {"+ Riemann front", false, scene::Front::riemann},
       {"+ both (the long-term scenes')", true, scene::Front::riemann},
+      {"+ shifting of every particle", false, scene::Front::none, true},
+      {"+ shifting of every particle, hydrostatic diff.", true, scene::Front::none, true},
   };
-  for (const Variant& v : variants) {
+  // standing_wave PERIODS FIRST: the variants from FIRST on (0-based)
+  const int first = argc > 2 ? std::atoi(argv[2]) : 0;
+  for (int iv = first; iv < static_cast<int>(std::size(variants)); ++iv) {
+    const Variant& v = variants[iv];
     scene::Scene c;
     c.geometry.h0 = kDepth;
     c.geometry.v0 = 0.1;  // sets only the shifting and dt estimates
@@ -89,6 +96,8 @@ int main(int argc, char** argv) {
     c.sph.diffusion_hydrostatic = v.hydrostatic_diffusion;
     c.sph.front = v.front;
     c.sph.riemann_eta = 1000.;
+    c.physics.shifting = v.shift_all;
+    c.sph.shifting_scope = scene::ShiftingScope::all;
     Solver S(c, tank(c));
     // The surface at x = L/10 (cos = 0.95): its extremes, half a period apart.
     const double xg = 0.1 * kLength, scale = std::cos(k * xg);
@@ -119,7 +128,7 @@ int main(int argc, char** argv) {
       last = extremes.back();
       loss = 1. - std::pow(extremes.back() / extremes.front(), 2. / span);
     }
-    std::printf("%-40s %10.2f %12.4g %13.3g%% %8.1f  %s\n", v.name, S.time() / T, last, 100. * loss, ct,
+    std::printf("%-48s %10.2f %12.4g %13.3g%% %8.1f  %s\n", v.name, S.time() / T, last, 100. * loss, ct,
                 outcome.c_str());
   }
   return 0;

@@ -32,6 +32,14 @@ const char* to_string(Front f) noexcept {
   return "?";
 }
 
+const char* to_string(ShiftingScope sc) noexcept {
+  switch (sc) {
+    case ShiftingScope::tension: return "tension";
+    case ShiftingScope::all: return "all";
+  }
+  return "?";
+}
+
 const char* to_string(Escape e) noexcept {
   switch (e) {
     case Escape::stop: return "stop";
@@ -141,16 +149,16 @@ class TableReader {
     return true;
   }
 
-  /// A string key naming one of `options` (by their to_string names).
+  /// A string key naming one of `options` (by their to_string names); true when the key is there.
   template <class E>
-  void choice(const std::string& key, E& out, std::initializer_list<E> options) {
+  bool choice(const std::string& key, E& out, std::initializer_list<E> options) {
     std::string name = to_string(out);
-    if (!get(key, name)) return;
+    if (!get(key, name)) return false;
     std::string allowed;
     for (const E o : options) {
       if (name == to_string(o)) {
         out = o;
-        return;
+        return true;
       }
       allowed += std::string(allowed.empty() ? "" : " or ") + "\"" + to_string(o) + "\"";
     }
@@ -358,6 +366,9 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("threads", s.sph.threads);
     r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami});
     r.choice("front", s.sph.front, {Front::none, Front::riemann});
+    if (r.choice("shifting_scope", s.sph.shifting_scope, {ShiftingScope::tension, ShiftingScope::all}) &&
+        !s.physics.shifting)
+      r.fail("shifting_scope", "selects nothing without [physics] shifting = true");
     r.reject_unknown();
   }
   {

@@ -234,11 +234,13 @@ void Solver::shift(Real dt) {
   // The sums come from the corrector's rate pass (the predicted state).
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   const ShiftSum* sums = shift_sums_.data();
+  const bool tension_only = scene_.sph.shifting_scope == scene::ShiftingScope::tension;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    // Only particles in tension: the tensile instability lives there, and the
-    // compression of the impact front is left as the scheme makes it.
-    if (P_.kind[i] != Kind::fluid || P_.p[i] >= 0.) continue;
+    // By default only particles in tension: the tensile instability lives
+    // there, and the compression of the impact front is left as the scheme
+    // makes it; [sph] shifting_scope = "all" moves every fluid particle.
+    if (P_.kind[i] != Kind::fluid || (tension_only && P_.p[i] >= 0.)) continue;
     Real dx, dy;
     shifting_.shift(sums[i], dt, dx, dy);
     // the density at the new position, to first order

@@ -30,8 +30,15 @@ enum class Front {
   riemann,  ///< Zhang, Hu & Adams (2017) low-dissipation Riemann pressure in the momentum equation
 };
 
+/// Which fluid particles [physics] shifting moves.
+enum class ShiftingScope {
+  tension,  ///< only those in tension (p < 0): the impact's compression is left as the scheme makes it
+  all,      ///< every fluid particle (the delta+ scheme as published): the pairing of long runs under gravity
+};
+
 [[nodiscard]] const char* to_string(Boundary b) noexcept;
 [[nodiscard]] const char* to_string(Front f) noexcept;
+[[nodiscard]] const char* to_string(ShiftingScope s) noexcept;
 
 /// [geometry]: the layer of water and the wall.
 struct Geometry {
@@ -93,6 +100,7 @@ struct Sph {
   int lj_p2 = 6;           ///< Lennard-Jones attractive exponent
   Boundary boundary = Boundary::adami;
   Front front = Front::none;
+  ShiftingScope shifting_scope = ShiftingScope::tension;  ///< with [physics] shifting
   double riemann_eta = 3.;  ///< limiter of the Riemann dissipation, beta = min(eta dU / c, 1)
   int threads = 0;          ///< OpenMP threads, 0 = the runtime's default
 };
