@@ -33,6 +33,8 @@ struct Variant {
   bool hydrostatic_diffusion;
   scene::Front front;
   bool shift_all = false;  ///< [physics] shifting with [sph] shifting_scope = "all"
+  bool no_tension = false;  ///< [physics] pressure_floor at p_vapour = p_atm: no pressure below 0 gauge
+  scene::SmoothingKernel kernel = scene::SmoothingKernel::cubic_spline;
 };
 
 /// The tank: water 0 <= x <= kLength under the surface H + a cos(k x) at
@@ -77,6 +79,11 @@ int main(int argc, char** argv) {
       {"+ both (the long-term scenes')", true, scene::Front::riemann},
       {"+ shifting of every particle", false, scene::Front::none, true},
       {"+ shifting of every particle, hydrostatic diff.", true, scene::Front::none, true},
+      {"+ no pressure below 0 gauge", false, scene::Front::none, false, true},
+      {"+ no pressure below 0, shifting of every particle", false, scene::Front::none, true, true},
+      {"Wendland kernel (front none)", false, scene::Front::none, false, false, scene::SmoothingKernel::wendland},
+      {"Wendland kernel + hydrostatic diffusion", true, scene::Front::none, false, false, scene::SmoothingKernel::wendland},
+      {"Wendland kernel + Riemann front", false, scene::Front::riemann, false, false, scene::SmoothingKernel::wendland},
   };
   // standing_wave PERIODS FIRST: the variants from FIRST on (0-based)
   const int first = argc > 2 ? std::atoi(argv[2]) : 0;
@@ -95,8 +102,11 @@ int main(int argc, char** argv) {
     c.sph.lj_D = 5. * g * kDepth;
     c.sph.diffusion_hydrostatic = v.hydrostatic_diffusion;
     c.sph.front = v.front;
+    c.sph.kernel = v.kernel;
     c.sph.riemann_eta = 1000.;
     c.physics.shifting = v.shift_all;
+    c.physics.pressure_floor = v.no_tension;
+    c.fluid.p_vapour = c.fluid.p_atm;
     c.sph.shifting_scope = scene::ShiftingScope::all;
     Solver S(c, tank(c));
     // The surface at x = L/10 (cos = 0.95): its extremes, half a period apart.

@@ -1,17 +1,30 @@
 /// \file test_kernel.cpp
-/// \brief The cubic spline by its properties: partition of unity and zero
-///        gradient sum on a lattice, compact support, symmetry, and F = W'/r.
+/// \brief The kernels (cubic spline, Wendland C2) by their properties:
+///        partition of unity and zero gradient sum on a lattice, unit
+///        integral, compact support, smoothness, and F = W'/r.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "impact/sph/kernel.hpp"
 
-using impact::sph::CubicSpline;
+using impact::sph::Kernel;
+using impact::sph::KernelShape;
 
-TEST(Kernel, PartitionOfUnityOnLattice) {
+class Kernels : public ::testing::TestWithParam<KernelShape> {};
+INSTANTIATE_TEST_SUITE_P(Shapes, Kernels,
+                         ::testing::Values(KernelShape::cubic_spline, KernelShape::wendland_c2),
+                         [](const ::testing::TestParamInfo<KernelShape>& p) {
+                           return p.param == KernelShape::cubic_spline ? "CubicSpline" : "WendlandC2";
+                         });
+
+TEST_P(Kernels, PartitionOfUnityOnLattice) {
+  // At the smoothing length each is used with: the cubic spline at the
+  // paper's 1.3 d0; the Wendland kernel reproduces a constant this well only
+  // with more neighbours (at 1.3 d0 its sum is 0.6 % off and its gradient
+  // sum 3.6 % of 1/d0), at 2 d0.
   const double d0 = 0.01;
-  const CubicSpline W(1.3 * d0);
+  const Kernel W((GetParam() == KernelShape::cubic_spline ? 1.3 : 2.0) * d0, GetParam());
   for (double ox : {0., 0.3, 0.5}) {
     double sum = 0., gx = 0., gy = 0.;
     for (int i = -10; i <= 10; ++i)
@@ -28,9 +41,9 @@ TEST(Kernel, PartitionOfUnityOnLattice) {
   }
 }
 
-TEST(Kernel, NormalisationIntegral) {
+TEST_P(Kernels, NormalisationIntegral) {
   // int W dA = 1 by quadrature in r.
-  const CubicSpline W(0.5);
+  const Kernel W(0.5, GetParam());
   double s = 0.;
   const int n = 200000;
   const double dr = 1. / n;
@@ -41,8 +54,8 @@ TEST(Kernel, NormalisationIntegral) {
   EXPECT_NEAR(s, 1., 1e-9);
 }
 
-TEST(Kernel, CompactSupportAndSmooth) {
-  const CubicSpline W(0.1);
+TEST_P(Kernels, CompactSupportAndSmooth) {
+  const Kernel W(0.1, GetParam());
   EXPECT_EQ(W.W(0.2), 0.);
   EXPECT_EQ(W.W(0.25), 0.);
   EXPECT_EQ(W.dW(0.2), 0.);
@@ -54,8 +67,8 @@ TEST(Kernel, CompactSupportAndSmooth) {
   for (double r = 0.001; r < 0.2; r += 0.001) EXPECT_LE(W.dW(r), 0.);
 }
 
-TEST(Kernel, DerivativeMatchesFiniteDifferenceAndFIsDWOverR) {
-  const CubicSpline W(0.1);
+TEST_P(Kernels, DerivativeMatchesFiniteDifferenceAndFIsDWOverR) {
+  const Kernel W(0.1, GetParam());
   for (double r = 0.005; r < 0.2; r += 0.0137) {
     const double e = 1e-7;
     EXPECT_NEAR(W.dW(r), (W.W(r + e) - W.W(r - e)) / (2 * e), 1e-4 * std::abs(W.dW(0.1)));
@@ -63,10 +76,10 @@ TEST(Kernel, DerivativeMatchesFiniteDifferenceAndFIsDWOverR) {
   }
 }
 
-TEST(Kernel, GradientIsTheDerivativeAlongEveryDirection) {
+TEST_P(Kernels, GradientIsTheDerivativeAlongEveryDirection) {
   // grad_i W_ij = (x_i - x_j) F(r) is the gradient of W(|x_i - x_j|) in x_i:
   // central differences of W in x and y, at points across both kernel pieces.
-  const CubicSpline W(0.013);
+  const Kernel W(0.013, GetParam());
   const double xj = 0.3, yj = 0.1, e = 1e-8;
   for (double a = 0.1; a < 6.3; a += 0.7) {
     for (double r : {0.002, 0.009, 0.0131, 0.02, 0.0259}) {

@@ -100,6 +100,7 @@ std::vector<Bad> table() {
       {"adaptive step in a compressible scene", edit("wall_ramp_cells = 0", "wall_ramp_cells = 0\ncourant = 0.5"), "[foam] courant: is interFoam's adaptive step"},
       {"shifting scope without shifting", edit(edit("shifting          = true", "shifting = false"), "front     = \"riemann\"", "front = \"riemann\"\nshifting_scope = \"all\""),
        "[sph] shifting_scope: selects nothing without [physics] shifting = true"},
+      {"unknown kernel", edit("h_over_d0 = 1.3", "h_over_d0 = 1.3\nkernel = \"gauss\""), "allowed \"cubic_spline\" or \"wendland\""},
       {"unknown shifting scope", edit("front     = \"riemann\"", "front = \"riemann\"\nshifting_scope = \"surface\""), "allowed \"tension\" or \"all\""},
       {"gauge behind the wall", edit("min_kernel_sum = 0.1", "min_kernel_sum = 0.1\ngauges = [5.0]"), "[probes] gauges = 5: out of range"},
       {"bad escape", p + "\n[checks]\nescape = \"ignore\"\n", "[checks] escape"},

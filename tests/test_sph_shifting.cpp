@@ -48,7 +48,7 @@ Cloud lattice(int n, Real (*rho)(Real, Real) = nullptr) {
 }
 
 ParticleShifting term() {
-  const CubicSpline W(h);
+  const Kernel W(h);
   ParticleShifting s;
   s.coeff = 4. * h * 10.;  // U = 10 m/s
   s.inv_w_d0 = 1. / W.W(d0);
@@ -58,7 +58,7 @@ ParticleShifting term() {
 
 /// Every pair once, by brute force, through the term's visitor.
 std::vector<ShiftSum> sums(const Cloud& c, const ParticleShifting& s) {
-  const CubicSpline W(h);
+  const Kernel W(h);
   std::vector<ShiftSum> out(c.x.size());
   const ParticleShifting::Visitor v(s, c.sides.data(), W, out.data());
   for (std::size_t i = 0; i < c.x.size(); ++i) {

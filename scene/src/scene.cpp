@@ -32,6 +32,14 @@ const char* to_string(Front f) noexcept {
   return "?";
 }
 
+const char* to_string(SmoothingKernel k) noexcept {
+  switch (k) {
+    case SmoothingKernel::cubic_spline: return "cubic_spline";
+    case SmoothingKernel::wendland: return "wendland";
+  }
+  return "?";
+}
+
 const char* to_string(ShiftingScope sc) noexcept {
   switch (sc) {
     case ShiftingScope::tension: return "tension";
@@ -366,6 +374,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("threads", s.sph.threads);
     r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami});
     r.choice("front", s.sph.front, {Front::none, Front::riemann});
+    r.choice("kernel", s.sph.kernel, {SmoothingKernel::cubic_spline, SmoothingKernel::wendland});
     if (r.choice("shifting_scope", s.sph.shifting_scope, {ShiftingScope::tension, ShiftingScope::all}) &&
         !s.physics.shifting)
       r.fail("shifting_scope", "selects nothing without [physics] shifting = true");

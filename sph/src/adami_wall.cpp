@@ -23,7 +23,7 @@ void AdamiWall::build(const Particles& P, const CellList& cells, Real radius) {
   }
 }
 
-void AdamiWall::update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, Real p_floor,
+void AdamiWall::update(Particles& P, const Kernel& W, const Tait& eos, Real g, Real p_floor,
                        int threads) const {
   const auto n = static_cast<std::ptrdiff_t>(walls_.size());
   const Real r2max = W.support() * W.support();

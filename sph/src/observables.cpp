@@ -8,7 +8,7 @@
 
 namespace impact::sph {
 
-ProbeReading probe(const Particles& P, const CellList& cells, const CubicSpline& W, Real px,
+ProbeReading probe(const Particles& P, const CellList& cells, const Kernel& W, Real px,
                    Real py) {
   Real sw = 0., sp = 0.;
   cells.for_each_near(px, py, W.support(), -1, P.x, P.y, [&](std::int32_t j, Real, Real, Real r2) {

@@ -40,7 +40,8 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
       g_(s.physics.gravity ? s.fluid.g : 0.),
       boundary_evolves_(s.sph.boundary == scene::Boundary::paper),
       P_(std::move(particles)),
-      W_(s.h()),
+      W_(s.h(), s.sph.kernel == scene::SmoothingKernel::wendland ? KernelShape::wendland_c2
+                                                                 : KernelShape::cubic_spline),
       eos_(s.fluid.rho0, s.fluid.c0, s.fluid.gamma),
       integrator_(boundary_evolves_, opt.periodic, threads_),
       inflow_(s),

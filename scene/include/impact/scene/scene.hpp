@@ -30,6 +30,12 @@ enum class Front {
   riemann,  ///< Zhang, Hu & Adams (2017) low-dissipation Riemann pressure in the momentum equation
 };
 
+/// The SPH smoothing kernel.
+enum class SmoothingKernel {
+  cubic_spline,  ///< the paper's
+  wendland,      ///< Wendland C2: no pairing instability
+};
+
 /// Which fluid particles [physics] shifting moves.
 enum class ShiftingScope {
   tension,  ///< only those in tension (p < 0): the impact's compression is left as the scheme makes it
@@ -39,6 +45,7 @@ enum class ShiftingScope {
 [[nodiscard]] const char* to_string(Boundary b) noexcept;
 [[nodiscard]] const char* to_string(Front f) noexcept;
 [[nodiscard]] const char* to_string(ShiftingScope s) noexcept;
+[[nodiscard]] const char* to_string(SmoothingKernel k) noexcept;
 
 /// [geometry]: the layer of water and the wall.
 struct Geometry {
@@ -90,6 +97,7 @@ struct Physics {
 struct Sph {
   double d0 = 0.005;       ///< initial particle spacing [m]
   double h_over_d0 = 1.3;  ///< smoothing length over spacing [-]
+  SmoothingKernel kernel = SmoothingKernel::cubic_spline;
   double xi = 0.1;         ///< Molteni-Colagrossi density diffusion coefficient [-]
   /// Subtract the hydrostatic density difference inside the diffusion term
   /// (Antuono et al. 2012), so that a fluid at rest under gravity stays at rest.

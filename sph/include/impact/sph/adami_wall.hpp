@@ -33,7 +33,7 @@ class AdamiWall {
   ///        p = 0, v = 0. `g` is the gravity along -y (0 without gravity);
   ///        p_w is floored at `p_floor` (the cavitation floor, or -inf), so
   ///        that the wall cannot pull on water that leaves it.
-  void update(Particles& P, const CubicSpline& W, const Tait& eos, Real g, Real p_floor, int threads) const;
+  void update(Particles& P, const Kernel& W, const Tait& eos, Real g, Real p_floor, int threads) const;
 
   /// Indices of the boundary particles.
   [[nodiscard]] const std::vector<std::int32_t>& walls() const noexcept { return walls_; }

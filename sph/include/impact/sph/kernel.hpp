@@ -1,28 +1,48 @@
 /// \file kernel.hpp
-/// \brief The 2D cubic spline kernel (Monaghan & Lattanzio 1985), support 2h,
-///        normalisation 10 / (7 pi h^2), as SPEC section 2 states it.
+/// \brief The smoothing kernels, support 2h: the 2D cubic spline (Monaghan &
+///        Lattanzio 1985), normalisation 10 / (7 pi h^2), as SPEC section 2
+///        states it (the paper's); and the Wendland C2 kernel (Wendland 1995;
+///        Dehnen & Aly 2012), normalisation 7 / (4 pi h^2), which has no
+///        pairing instability.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "impact/sph/types.hpp"
 
 namespace impact::sph {
 
-/// \brief Cubic spline kernel with a fixed smoothing length.
-class CubicSpline {
+/// The kernel's form.
+enum class KernelShape : std::uint8_t {
+  cubic_spline,  ///< the paper's
+  wendland_c2,   ///< W = sigma (1 - q/2)^4 (2q + 1)
+};
+
+/// \brief A kernel with a fixed smoothing length.
+class Kernel {
  public:
-  explicit CubicSpline(Real h) noexcept
-      : h_(h), inv_h_(1. / h), sigma_(10. / (7. * std::numbers::pi * h * h)) {}
+  explicit Kernel(Real h, KernelShape shape = KernelShape::cubic_spline) noexcept
+      : h_(h),
+        inv_h_(1. / h),
+        sigma_(shape == KernelShape::wendland_c2 ? 7. / (4. * std::numbers::pi * h * h)
+                                                 : 10. / (7. * std::numbers::pi * h * h)),
+        shape_(shape) {}
 
   [[nodiscard]] Real h() const noexcept { return h_; }
   [[nodiscard]] Real support() const noexcept { return 2. * h_; }
+  [[nodiscard]] KernelShape shape() const noexcept { return shape_; }
 
   /// W(r).
   [[nodiscard]] Real W(Real r) const noexcept {
     const Real q = r * inv_h_;
+    if (shape_ == KernelShape::wendland_c2) {
+      if (q >= 2.) return 0.;
+      const Real t = 1. - 0.5 * q, t2 = t * t;
+      return sigma_ * t2 * t2 * (2. * q + 1.);
+    }
     if (q < 1.) return sigma_ * (1. - 1.5 * q * q + 0.75 * q * q * q);
     if (q < 2.) {
       const Real t = 2. - q;
@@ -34,6 +54,11 @@ class CubicSpline {
   /// dW/dr.
   [[nodiscard]] Real dW(Real r) const noexcept {
     const Real q = r * inv_h_;
+    if (shape_ == KernelShape::wendland_c2) {
+      if (q >= 2.) return 0.;
+      const Real t = 1. - 0.5 * q;
+      return -5. * sigma_ * inv_h_ * q * t * t * t;
+    }
     if (q < 1.) return sigma_ * inv_h_ * (-3. * q + 2.25 * q * q);
     if (q < 2.) {
       const Real t = 2. - q;
@@ -42,10 +67,14 @@ class CubicSpline {
     return 0.;
   }
 
-  /// F(r) with 1 / r given (the pair loop has it): no division, no branch.
+  /// F(r) with 1 / r given (the pair loop has it): no division.
   [[nodiscard]] Real F(Real r, Real inv_r) const noexcept {
     const Real q = r * inv_h_;
     const Real s = sigma_ * inv_h_ * inv_h_;
+    if (shape_ == KernelShape::wendland_c2) {
+      const Real t = std::max(1. - 0.5 * q, 0.);
+      return -5. * s * t * t * t;
+    }
     const Real t = std::max(2. - q, 0.);
     const Real inner = s * (-3. + 2.25 * q);
     const Real outer = -0.75 * s * t * t * h_ * inv_r;
@@ -56,6 +85,10 @@ class CubicSpline {
   [[nodiscard]] Real F(Real r) const noexcept {
     const Real q = r * inv_h_;
     const Real s = sigma_ * inv_h_ * inv_h_;
+    if (shape_ == KernelShape::wendland_c2) {
+      const Real t = std::max(1. - 0.5 * q, 0.);
+      return -5. * s * t * t * t;
+    }
     if (q < 1.) return s * (-3. + 2.25 * q);
     if (q < 2.) {
       const Real t = 2. - q;
@@ -68,6 +101,7 @@ class CubicSpline {
   Real h_;
   Real inv_h_;
   Real sigma_;
+  KernelShape shape_;
 };
 
 }  // namespace impact::sph

@@ -30,7 +30,7 @@ struct ProbeReading {
 
 /// \brief Pressure at (px, py) from the fluid particles only; `cells` must be
 ///        built from the particles' current positions.
-[[nodiscard]] ProbeReading probe(const Particles& P, const CellList& cells, const CubicSpline& W,
+[[nodiscard]] ProbeReading probe(const Particles& P, const CellList& cells, const Kernel& W,
                                  Real px, Real py);
 /// \brief The largest fluid pressure and its position.
 [[nodiscard]] FieldPeak field_peak(const Particles& P);

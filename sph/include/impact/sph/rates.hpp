@@ -48,7 +48,7 @@ class RatesVisitor {
  public:
   /// `r2min[i]` receives the squared distance from particle i to the nearest
   /// particle among the pairs visited from i (for the checks).
-  RatesVisitor(const PairSide* sides, const Kind* kind, const CubicSpline& W, Rates& out,
+  RatesVisitor(const PairSide* sides, const Kind* kind, const Kernel& W, Rates& out,
                Real* r2min, const Shift& shift, const Terms&... terms)
       : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), shift_(shift), terms_(terms...) {}
 
@@ -109,7 +109,7 @@ class RatesVisitor {
  private:
   const PairSide* sides_;
   const Kind* kind_;
-  const CubicSpline& W_;
+  const Kernel& W_;
   Rate* out_;
   Real* r2min_;
   Shift shift_;

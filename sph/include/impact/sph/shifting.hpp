@@ -81,7 +81,7 @@ struct ParticleShifting {
   /// accumulation into `out` (zeroed beforehand).
   struct Sums {
     const ParticleShifting* term;
-    const CubicSpline* W;
+    const Kernel* W;
     ShiftSum* out;
     struct Acc {
       ShiftSum sum;
@@ -105,7 +105,7 @@ struct ParticleShifting {
   /// The pair visitor (`PairList::for_each_pair`) of the sums alone.
   class Visitor {
    public:
-    Visitor(const ParticleShifting& s, const PairSide* sides, const CubicSpline& W, ShiftSum* out)
+    Visitor(const ParticleShifting& s, const PairSide* sides, const Kernel& W, ShiftSum* out)
         : sums_{&s, &W, out}, sides_(sides), W_(W) {}
 
     struct Acc {
@@ -124,7 +124,7 @@ struct ParticleShifting {
    private:
     Sums sums_;
     const PairSide* sides_;
-    const CubicSpline& W_;
+    const Kernel& W_;
   };
 
   /// The shift of a particle over a step dt from its sums (0 at a free surface).

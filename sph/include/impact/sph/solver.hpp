@@ -61,7 +61,7 @@ class Solver {
   /// The cell list (for probes): cells of 2h + skin, valid for queries of
   /// radius 2h about fixed points while the pair list is.
   [[nodiscard]] const CellList& cells() const noexcept { return cells_; }
-  [[nodiscard]] const CubicSpline& kernel() const noexcept { return W_; }
+  [[nodiscard]] const Kernel& kernel() const noexcept { return W_; }
   [[nodiscard]] const Tait& eos() const noexcept { return eos_; }
   /// Gravity along -y as the scene has it (0 when [physics] gravity is off).
   [[nodiscard]] Real gravity() const noexcept { return g_; }
@@ -111,7 +111,7 @@ class Solver {
   bool boundary_evolves_;  // the paper's boundary: densities integrated like the fluid's
   Particles P_;
   Particles scratch_;
-  CubicSpline W_;
+  Kernel W_;
   Tait eos_;
   CellList cells_;
   PairList pairs_list_;
