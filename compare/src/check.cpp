@@ -110,8 +110,8 @@ struct Tolerances {
   /// mass (OpenFOAM's water-mass drift, relative)
   std::vector<std::pair<std::string, double>> short_term;
   /// [long_term] h1, speed, force (each solver's reflected bore against the
-  /// shallow-water jump, relative) and runup (the largest run-up, SPH against
-  /// OpenFOAM, relative)
+  /// shallow-water jump, relative; rows of the jet regime are not judged on
+  /// them) and runup (the largest run-up, SPH against OpenFOAM, relative)
   std::vector<std::pair<std::string, double>> long_term;
 };
 
@@ -349,6 +349,8 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         const char* ref = k == "h1" ? "h1_theory_m" : k == "speed" ? "bore_speed_theory_mps" : "ref_force_npm";
         if (c.rows.empty()) record(fmt_row(dir, "long_term.csv", "no rows"), std::nan(""), lim);
         for (const auto& r : c.rows) {
+          // the jump's theory is the reflected bore's; a jet is judged on its run-up only
+          if (r[c.col("regime")] != "reflected bore") continue;
           const std::string d = r[c.col("solver")] + " " + k + " against the shallow-water jump: |measured / theory - 1|";
           record(fmt_row(dir, "long_term.csv", d), rel(c.number(r, col), c.number(r, ref)), lim);
         }
