@@ -30,6 +30,8 @@ Record read_sph(const std::filesystem::path& file) {
     r.settings = "weakly-compressible SPH, d0 = " + number(h5::read_attr_double(root, a::d0)) +
                  " m, boundary " + h5::read_attr_string(root, a::boundary) + ", front " +
                  h5::read_attr_string(root, a::front);
+    if (h5::has_attr(root, a::kernel) && h5::read_attr_string(root, a::kernel) != "cubic_spline")
+      r.settings += ", kernel " + h5::read_attr_string(root, a::kernel);
     r.heights = h5::read(root, rf::in(rf::probes::group, rf::probes::heights));
     auto series = [&](const char* name) { return h5::read(root, rf::in(se::group, name)); };
     r.t = series(se::t);

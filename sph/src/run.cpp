@@ -65,6 +65,7 @@ class RunWriter {
     h5::write_attr(root, a::scene_text, s.text);
     h5::write_attr(root, a::boundary, std::string(scene::to_string(s.sph.boundary)));
     h5::write_attr(root, a::front, std::string(scene::to_string(s.sph.front)));
+    h5::write_attr(root, a::kernel, std::string(scene::to_string(s.sph.kernel)));
     h5::write_attr(root, a::n_fluid, static_cast<std::int64_t>(S.particles().count_fluid()));
     h5::write_attr(root, a::n_boundary, static_cast<std::int64_t>(S.particles().count_boundary()));
     h5::write_attr(root, a::threads, static_cast<std::int64_t>(S.threads()));

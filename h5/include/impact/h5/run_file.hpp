@@ -21,6 +21,7 @@ inline constexpr const char* scene_source = "scene_source";
 inline constexpr const char* scene_text = "scene_text";
 inline constexpr const char* boundary = "boundary";
 inline constexpr const char* front = "front";
+inline constexpr const char* kernel = "kernel";  ///< the smoothing kernel, [sph] kernel
 inline constexpr const char* n_fluid = "n_fluid";
 inline constexpr const char* n_boundary = "n_boundary";
 inline constexpr const char* threads = "threads";
