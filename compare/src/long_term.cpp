@@ -36,18 +36,6 @@ std::vector<double> smoothed(const std::vector<double>& t, const std::vector<dou
   return out;
 }
 
-/// Mean of f over t in [t0, t1] (samples equally weighted); NaN when none.
-double mean_over(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
-  double s = 0.;
-  int n = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= t0 && t[i] <= t1 && std::isfinite(f[i])) {
-      s += f[i];
-      ++n;
-    }
-  return n ? s / n : kNaN;
-}
-
 /// The first time f reaches `level` (linear between samples); NaN if never.
 double first_crossing(const std::vector<double>& t, const std::vector<double>& f, double level) {
   for (std::size_t i = 1; i < t.size(); ++i)
@@ -86,7 +74,7 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
     row.runup_m = *it;
     row.runup_t_s = r.t[static_cast<std::size_t>(it - r.runup.begin())];
   }
-  if (const double F = mean_over(r.t, r.wall_force, t_end - kForceWindow, t_end); std::isfinite(F))
+  if (const double F = window_mean(r.t, r.wall_force, t_end - kForceWindow, t_end); std::isfinite(F))
     row.wall_force_npm = F;
 
   // The bore: its front passes a gauge when the depth there (averaged over
@@ -100,9 +88,9 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   if (arrival.size() >= 2 && std::isfinite(arrival[0]) && std::isfinite(arrival[1]) && arrival[1] > arrival[0]) {
     row.bore_speed_mps = std::abs(r.gauge_x[0] - r.gauge_x[1]) / (arrival[1] - arrival[0]);
     const double lag = arrival[1] - arrival[0];
-    if (const double h = mean_over(r.t, r.gauge_depth[0], arrival[1], t_end); std::isfinite(h) && arrival[1] < t_end)
+    if (const double h = window_mean(r.t, r.gauge_depth[0], arrival[1], t_end); std::isfinite(h) && arrival[1] < t_end)
       row.h1_m = h;
-    if (const double h = mean_over(r.t, r.gauge_depth[1], arrival[1] + lag, t_end); std::isfinite(h) &&
+    if (const double h = window_mean(r.t, r.gauge_depth[1], arrival[1] + lag, t_end); std::isfinite(h) &&
         arrival[1] + lag < t_end)
       row.h1_far_m = h;
   }

@@ -111,6 +111,21 @@ double at(const std::vector<double>& t, const std::vector<double>& f, double ts)
   return (1. - w) * f[i] + w * f[i + 1];
 }
 
+/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not
+/// reach t1, its last sample more than one sample interval short of it).
+double window_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
+  const double every = t.size() > 1 ? t[1] - t[0] : 0.;
+  if (t.empty() || t.back() < t1 - every * (1. + 1e-9) - 1e-12 * t1) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] <= t1 * (1. + 1e-9) && std::isfinite(f[i])) {
+      sum += f[i];
+      ++n;
+    }
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
 WindowError window_error(const std::vector<double>& t, const std::vector<double>& f,
                          const std::function<double(double)>& ref, double t0, double t1,
                          double scale) {

@@ -98,21 +98,6 @@ NearLevel near_level(const Record& r, double h0) {
   return n;
 }
 
-/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not
-/// reach t1, its last sample more than one sample interval short of it).
-double window_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
-  const double every = t.size() > 1 ? t[1] - t[0] : 0.;
-  if (t.empty() || t.back() < t1 - every * (1. + 1e-9) - 1e-12 * t1) return kNaN;
-  double sum = 0.;
-  int n = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= t0 && t[i] <= t1 * (1. + 1e-9) && std::isfinite(f[i])) {
-      sum += f[i];
-      ++n;
-    }
-  return n ? sum / n : kNaN;
-}
-
 /// A series of r at the times t (NaN where r lacks it or beyond one sample
 /// interval past r's last sample, which is held to there).
 std::vector<double> resampled(const Record* r, const std::vector<double>& f, const std::vector<double>& t) {

@@ -60,6 +60,11 @@ struct Record {
 /// Linear interpolation of a sampled series at time ts (NaN outside).
 [[nodiscard]] double at(const std::vector<double>& t, const std::vector<double>& f, double ts);
 
+/// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not
+/// reach t1, its last sample more than one sample interval short of it, or
+/// no finite sample is in the window).
+[[nodiscard]] double window_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1);
+
 /// \brief Difference of a series from a reference over a window, relative to a scale.
 struct WindowError {
   double rms_rel = 0.;   ///< sqrt(mean (f - ref)^2) / scale
