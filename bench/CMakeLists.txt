@@ -6,3 +6,10 @@ target_compile_definitions(bench_sph PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE
 # The scheme's energy loss on a standing wave (run by hand: build/bench/standing_wave [periods]).
 add_executable(standing_wave standing_wave.cpp)
 target_link_libraries(standing_wave PRIVATE impact::sph impact::fast)
+
+# The speed/accuracy study (./Allrun --study): bench/study.toml is its plan.
+add_executable(study study.cpp)
+target_link_libraries(study PRIVATE impact::compare impact::scene CLI11::CLI11 tomlplusplus::tomlplusplus
+  impact::warnings)
+target_compile_definitions(study PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACT_BUILD_DIR="${PROJECT_BINARY_DIR}")

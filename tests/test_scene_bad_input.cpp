@@ -75,7 +75,7 @@ std::vector<Bad> table() {
       {"spacing as deep as the water", edit("d0        = 0.005", "d0 = 0.5"), "[sph] d0 = 0.5: out of range"},
       {"lattice does not fit", edit("d0        = 0.005", "d0 = 0.003"), "must be a whole multiple of [sph] d0"},
       {"domain lower than the water", edit("height = 1.00", "height = 0.4"), "[geometry] height = 0.4: out of range"},
-      {"sound speed below 5 v0", edit("c0    = 1400.0", "c0 = 40.0"), "[fluid] c0 = 40: must exceed 5 v0"},
+      {"sound speed below 2 v0", edit("c0    = 1400.0", "c0 = 19.0"), "[fluid] c0 = 19: must be at least 2 v0"},
       {"cfl zero", edit("cfl       = 0.25", "cfl = 0.0"), "[sph] cfl = 0: out of range"},
       {"cfl above one", edit("cfl       = 0.25", "cfl = 1.5"), "[sph] cfl = 1.5: out of range"},
       {"gamma below one", edit("gamma = 7.0", "gamma = 0.5"), "[fluid] gamma = 0.5: out of range"},

@@ -68,6 +68,9 @@ std::pair<double, double> field_data(const Snapshot& s, double x0, const fs::pat
   return {pp, lo};
 }
 
+
+}  // namespace
+
 void run_gnuplot(const fs::path& script) {
   const fs::path log = fs::path(script).replace_extension(".log");
   const std::string cmd = "cd '" + script.parent_path().string() + "' && gnuplot '" +
@@ -81,7 +84,7 @@ void run_gnuplot(const fs::path& script) {
   }
 }
 
-const char* colour(const std::string& solver) {
+const char* solver_colour(const std::string& solver) {
   return solver == "sph" ? "#1f77b4" : solver == "foam" ? "#d62728" : "#333333";
 }
 
@@ -115,12 +118,12 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
        << "set ylabel 'wall force [kN/m]'\nplot " << g(b.wall_force / 1e3)
        << " w l dt 2 lc rgb '#000000' t 'rho_0 g h_1^2/2 (bore theory)'";
     for (const Record* r : in.runs())
-      gp << ", 'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '"
+      gp << ", 'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver) << "' t '"
          << short_name(r->solver) << "'";
     gp << "\nset ylabel 'run-up on the wall [m]'\nplot ";
     for (std::size_t k = 0; k < in.runs().size(); ++k) {
       const Record* r = in.runs()[k];
-      gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << colour(r->solver)
+      gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << solver_colour(r->solver)
          << "' t '" << short_name(r->solver) << "'";
     }
     gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot " << g(b.h1)
@@ -128,7 +131,7 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
     for (const Record* r : in.runs())
       for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k)
         gp << ", 'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
-           << " lc rgb '" << colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
+           << " lc rgb '" << solver_colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
     gp << "\nunset multiplot\n";
     write_file(fig / "long_term.gp", gp.str());
     run_gnuplot(fig / "long_term.gp");
@@ -199,7 +202,6 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
   return out;
 }
 
-}  // namespace
 
 std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs::path& dir) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
@@ -237,7 +239,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
       gp << "plot ";
       for (std::size_t j = 0; j < series.size(); ++j)
         gp << (j ? ", " : "") << "'data/wall_pressure_" << series[j]->solver << ".dat' u 1:" << k + 2
-           << " w l lw " << (series[j]->solver == "acoustic" ? "1.5 dt 2" : "2") << " lc rgb '" << colour(series[j]->solver)
+           << " w l lw " << (series[j]->solver == "acoustic" ? "1.5 dt 2" : "2") << " lc rgb '" << solver_colour(series[j]->solver)
            << "' t '" << short_name(series[j]->solver) << "'";
       gp << "\n";
     }
@@ -271,7 +273,7 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
        << g(linear_stopping_shock(s.fluid.rho0, s.fluid.c0, s.geometry.v0).p / pJ)
        << " w l dt 3 lc rgb '#d62728' t 'stopping shock, linear EOS (OpenFOAM water)'";
     for (const Record* r : in.runs())
-      gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << colour(r->solver) << "' t '" << short_name(r->solver) << "'";
+      gp << ", 'data/field_peak_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver) << "' t '" << short_name(r->solver) << "'";
     if (any_paper)
       gp << ", 'data/field_peak_paper.dat' u 1:2 w p pt 7 ps 1.5 lc rgb '#1f77b4' t 'SPH (paper)'"
          << ", 'data/field_peak_paper.dat' u 1:3 w p pt 5 ps 1.5 lc rgb '#d62728' t 'Flow3D (paper)'";
@@ -301,12 +303,12 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
     std::ostringstream gp;
     gp << head << "set output 'short_term.png'\nset multiplot layout 3,1 title '" << title << ": short term'\n"
        << "set grid\nset xrange [0:" << g(1e3 * t_end) << "]\nset key top right\nset datafile missing 'NaN'\n"
-       << "set ylabel 'wall force [kN/m]'\nplot 'data/short_term.dat' u 1:2 w l lw 2 lc rgb '" << colour("sph")
-       << "' t 'SPH', '' u 1:3 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
-       << "set ylabel 'run-up on the wall [m]'\nplot 'data/short_term.dat' u 1:4 w l lw 2 lc rgb '" << colour("sph")
-       << "' t 'SPH', '' u 1:5 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
+       << "set ylabel 'wall force [kN/m]'\nplot 'data/short_term.dat' u 1:2 w l lw 2 lc rgb '" << solver_colour("sph")
+       << "' t 'SPH', '' u 1:3 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
+       << "set ylabel 'run-up on the wall [m]'\nplot 'data/short_term.dat' u 1:4 w l lw 2 lc rgb '" << solver_colour("sph")
+       << "' t 'SPH', '' u 1:5 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
        << "set xlabel 't [ms]'\nset ylabel 'water at the floor [m2/m]'\nplot 'data/short_term.dat' u 1:6 w l lw 2 lc rgb '"
-       << colour("sph") << "' t 'SPH', '' u 1:7 w l lw 2 lc rgb '" << colour("foam") << "' t 'OpenFOAM'\n"
+       << solver_colour("sph") << "' t 'SPH', '' u 1:7 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
        << "unset multiplot\n";
     write_file(fig / "short_term.gp", gp.str());
     run_gnuplot(fig / "short_term.gp");

@@ -234,10 +234,12 @@ void validate(const Scene& s) {
   check_range(w("fluid", "gamma"), s.fluid.gamma, 1., 20., false);
   check_range(w("fluid", "p_atm"), s.fluid.p_atm, 0., 1e8);
   check_range(w("fluid", "p_vapour"), s.fluid.p_vapour, 0., s.fluid.p_atm, false);
-  if (s.fluid.c0 <= 5. * s.geometry.v0) {
+  // Below 2 v0 the impact is near-sonic and the model's meaning ends; between
+  // 2 and 10 v0 the runs are allowed so that the stability study can map them.
+  if (s.fluid.c0 < 2. * s.geometry.v0) {
     throw SceneError(w("fluid", "c0") + " = " + fmt(s.fluid.c0) +
-                     ": must exceed 5 v0 = " + fmt(5. * s.geometry.v0) +
-                     " for a weakly compressible model");
+                     ": must be at least 2 v0 = " + fmt(2. * s.geometry.v0) +
+                     " for a weakly compressible model (10 v0 or more keeps the density within about 1 %)");
   }
   check_range(w("sph", "d0"), s.sph.d0, 0., s.geometry.h0 / 4.);
   check_range(w("sph", "h_over_d0"), s.sph.h_over_d0, 0.5, 3.);
