@@ -4,7 +4,7 @@
 ///        references, and writes the trade, the convergence orders, the cost
 ///        of each physics term and the stability map.
 ///
-///   study --plan FILE --out DIR [--quick] [--budget S] [--np N]
+///   study --plan FILE --out DIR [--quick] [--budget S] [--np N] [--dry-run]
 ///
 /// The whole budget is stated before the first run (a CT estimate per run
 /// from the scene's particle or cell count and its step estimate); runs
@@ -879,6 +879,8 @@ int main(int argc, char** argv) {
   app.add_option("--plan", plan_file, "The study plan (TOML)")->required();
   app.add_option("--out", out_dir, "Results folder (runs/ and the tables)")->required();
   app.add_flag("--quick", quick, "The plan's reduced grid and budget");
+  bool dry_run = false;
+  app.add_flag("--dry-run", dry_run, "State the plan and its budget, run nothing");
   app.add_option("--budget", budget, "CT budget [s], instead of the plan's")->check(CLI::PositiveNumber);
   app.add_option("--np", tools.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
   try {
@@ -924,6 +926,7 @@ int main(int argc, char** argv) {
     }
     std::printf("study: budget %.0f s; runs to make: estimate %.0f s\n", p.budget_s, planned);
     std::fflush(stdout);
+    if (dry_run) return impact::kExitOk;
 
     // The runs, in plan order; a sweep stops at its first failure when asked.
     const auto t0 = std::chrono::steady_clock::now();

@@ -25,6 +25,9 @@ inline constexpr const char* fieldEvery = "fieldEvery";      ///< time steps bet
 inline constexpr const char* checkCourantMax = "checkCourantMax";    ///< the log check's Courant limit
 inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's highest pressure (p) [Pa]
 inline constexpr const char* checkPressureMin = "checkPressureMin";  ///< the log check's lowest pressure (p) [Pa]
+inline constexpr const char* pTolerance = "pTolerance";    ///< p_rgh solver tolerance (fvSolution)
+inline constexpr const char* nCorrectors = "nCorrectors";  ///< PIMPLE pressure correctors (fvSolution)
+inline constexpr const char* ddtScheme = "ddtScheme";      ///< the default ddt scheme (fvSchemes)
 // interFoam (incompressible) cases only
 inline constexpr const char* sampleInterval = "sampleInterval";  ///< run time between samples of every function object [s]
 inline constexpr const char* yEdges = "yEdges";                  ///< list: y of the cell edges of a column, bed to top [m]

@@ -192,6 +192,18 @@ void header(Dict& d, const scene::Scene& s) {
          "    object      caseSettings;\n}\n\n";
 }
 
+/// The solution settings (system/fvSolution and fvSchemes read them).
+void solution(Dict& d, const scene::Scene& s) {
+  const bool comp = s.physics.compressible;
+  d.o << "\n// Solution: the pressure solver, the correctors, the time scheme\n";
+  d.put(schema::key::pTolerance, num(s.foam.p_tolerance_or(comp)),
+        s.foam.p_tolerance > 0. ? "[foam] p_tolerance" : "the case's own ([foam] p_tolerance = 0)");
+  d.put(schema::key::nCorrectors, std::to_string(s.foam.correctors_or(comp)),
+        s.foam.correctors > 0 ? "[foam] correctors" : "the case's own ([foam] correctors = 0)");
+  d.put(schema::key::ddtScheme,
+        s.foam.ddt == scene::TimeScheme::crank_nicolson ? "CrankNicolson 0.9" : "Euler", "[foam] ddt");
+}
+
 /// compressibleInterFoam: fixed step, absolute pressure.
 std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   const auto& g = s.geometry;
@@ -237,6 +249,7 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   put("nSteps", std::to_string(c.n_steps), "");
   put(schema::key::endTime, num(c.end_time), "nSteps deltaT [s]");
   put("halfDeltaT", num(0.5 * c.dt), "");
+  solution(d, s);
   o << schema::key::snapshotTimes << "       (";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) o << (i ? " " : "") << num(c.snapshots[i]);
   o << ");  // run.snapshot_times within the run [s]\n";
@@ -334,6 +347,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   put(schema::key::deltaT, num(c.dt), "first time step [s]");
   put("maxCo", num(s.foam.courant), "[foam] courant");
   put("maxAlphaCo", num(s.foam.courant), "[foam] courant");
+  solution(d, s);
   put(schema::key::sampleInterval, num(c.sample_interval), "[probes] interval [s]");
   put("nSamples", std::to_string(c.n_steps), "");
   put(schema::key::endTime, num(c.end_time), "nSamples sampleInterval [s]");

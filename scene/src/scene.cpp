@@ -24,6 +24,14 @@ const char* to_string(Boundary b) noexcept {
   return "?";
 }
 
+const char* to_string(TimeScheme t) noexcept {
+  switch (t) {
+    case TimeScheme::euler: return "Euler";
+    case TimeScheme::crank_nicolson: return "CrankNicolson";
+  }
+  return "?";
+}
+
 const char* to_string(Front f) noexcept {
   switch (f) {
     case Front::none: return "none";
@@ -170,7 +178,7 @@ class TableReader {
       }
       allowed += std::string(allowed.empty() ? "" : " or ") + "\"" + to_string(o) + "\"";
     }
-    fail(key, "= \"" + name + "\": allowed " + allowed);
+    throw SceneError(where(key) + " = \"" + name + "\": allowed " + allowed);
   }
 
   template <class T>
@@ -244,7 +252,7 @@ void validate(const Scene& s) {
   check_range(w("sph", "d0"), s.sph.d0, 0., s.geometry.h0 / 4.);
   check_range(w("sph", "h_over_d0"), s.sph.h_over_d0, 0.5, 3.);
   check_range(w("sph", "xi"), s.sph.xi, 0., 2., false);
-  check_range(w("sph", "cfl"), s.sph.cfl, 0., 1.);
+  check_range(w("sph", "cfl"), s.sph.cfl, 0., 2.);  // above 1 only for the stability study to map
   check_range(w("sph", "lj_D"), s.sph.lj_D, 0., 1e6, false);
   check_range(w("sph", "riemann_eta"), s.sph.riemann_eta, 0., 1e3, false);
   if (s.sph.lj_p1 <= s.sph.lj_p2 || s.sph.lj_p2 < 1 || s.sph.lj_p1 > 24) {
@@ -283,6 +291,11 @@ void validate(const Scene& s) {
   }
   for (double x : s.probes.gauges) check_range(w("probes", "gauges"), x, 0., s.geometry.L);
   check_range(w("foam", "courant"), s.foam.courant, 0., 5.);
+  check_range(w("foam", "p_tolerance"), s.foam.p_tolerance, 0., 1e-2, false);
+  if (s.foam.correctors < 0 || s.foam.correctors > 10) {
+    throw SceneError(w("foam", "correctors") + " = " + std::to_string(s.foam.correctors) +
+                     ": out of range, allowed 0 (the case's own) to 10");
+  }
   if (s.physics.inflow && s.sph.boundary != Boundary::adami) {
     throw SceneError(w("physics", "inflow") + " = true: needs [sph] boundary = \"adami\" (the buffer "
                      "is fed by the Adami bed; the paper's boundary has no inflow)");
@@ -415,6 +428,9 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("cell", s.foam.cell);
     r.get("dt", s.foam.dt);
     r.get("wall_ramp_cells", s.foam.wall_ramp_cells);
+    r.get("p_tolerance", s.foam.p_tolerance);
+    r.get("correctors", s.foam.correctors);
+    r.choice("ddt", s.foam.ddt, {TimeScheme::euler, TimeScheme::crank_nicolson});
     if (r.get("courant", s.foam.courant) && s.physics.compressible)
       r.fail("courant", "is interFoam's adaptive step; compressibleInterFoam runs at [foam] dt "
                         "(set [physics] compressible = false for an adaptive step)");

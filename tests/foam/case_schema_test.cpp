@@ -53,6 +53,18 @@ TEST(CaseSchema, ControlDictPullsInSamplingAndSnapshots) {
   expect_pulls_in_sampling("foam_case/incompressible/system/controlDict", schema::incompressible_solver);
 }
 
+TEST(CaseSchema, SolutionDictionariesReadTheSceneSettings) {
+  for (const std::string dir : {"foam_case/system/", "foam_case/incompressible/system/"}) {
+    const std::string sol = text_of(dir + "fvSolution"), sch = text_of(dir + "fvSchemes");
+    for (const auto* t : {&sol, &sch}) EXPECT_NE(t->find("#include \"caseSettings\""), std::string::npos) << dir;
+    EXPECT_TRUE(std::regex_search(sol, std::regex(std::string("p_rgh\\s*\\{[^}]*tolerance\\s+\\$") +
+                                                  schema::key::pTolerance + ";")))
+        << dir << "fvSolution: p_rgh's tolerance";
+    EXPECT_NE(sol.find(std::string("nCorrectors     $") + schema::key::nCorrectors + ";"), std::string::npos) << dir;
+    EXPECT_NE(sch.find(std::string("default         $") + schema::key::ddtScheme + ";"), std::string::npos) << dir;
+  }
+}
+
 TEST(CaseSchema, AllrunRunsTheSolverCaseSettingsNames) {
   const std::string allrun = text_of("foam_case/Allrun");
   EXPECT_NE(allrun.find(std::string("$1 == \"") + schema::key::solver + "\""), std::string::npos);

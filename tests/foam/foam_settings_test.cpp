@@ -191,6 +191,24 @@ TEST_P(LongScene, CaseSettingsCarryTheSceneNumbers) {
   expect_rel(number(e, "checkCourantMax"), s.checks.courant_max);
 }
 
+/// The solution settings: the case's own defaults unless the scene sets
+/// them, and the scene's values when it does.
+TEST(FoamSettings, SolutionSettingsFromTheScene) {
+  const std::string dir = std::string(IMPACT_SOURCE_DIR) + "/scenes/";
+  const auto paper = entries(case_settings(scene::load(dir + "impact-c1400.toml")));
+  EXPECT_EQ(number(paper, "pTolerance"), 1e-9);
+  EXPECT_EQ(number(paper, "nCorrectors"), 1);
+  EXPECT_EQ(paper.at("ddtScheme"), "Euler");
+  const auto fr01 = entries(case_settings(scene::load(dir + "long-fr0.1.toml")));
+  EXPECT_EQ(number(fr01, "pTolerance"), 1e-6);
+  EXPECT_EQ(number(fr01, "nCorrectors"), 2);
+  const auto set = entries(case_settings(scene::load(
+      dir + "impact-c1400.toml", {"foam.p_tolerance=1e-7", "foam.correctors=3", "foam.ddt=\"CrankNicolson\""})));
+  EXPECT_EQ(number(set, "pTolerance"), 1e-7);
+  EXPECT_EQ(number(set, "nCorrectors"), 3);
+  EXPECT_EQ(set.at("ddtScheme"), "CrankNicolson 0.9");
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, LongScene, ::testing::Values("long-fr0.1.toml", "long-fr2.86.toml"));
 
 TEST(FoamSettings, LongTermMeshSizes) {

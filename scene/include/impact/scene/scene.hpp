@@ -42,6 +42,13 @@ enum class ShiftingScope {
   all,      ///< every fluid particle (the delta+ scheme as published): the pairing of long runs under gravity
 };
 
+/// OpenFOAM's time scheme ([foam] ddt).
+enum class TimeScheme {
+  euler,           ///< implicit Euler (first order)
+  crank_nicolson,  ///< Crank-Nicolson off-centred by 0.9 (near second order; the only other one MULES takes)
+};
+
+[[nodiscard]] const char* to_string(TimeScheme t) noexcept;
 [[nodiscard]] const char* to_string(Boundary b) noexcept;
 [[nodiscard]] const char* to_string(Front f) noexcept;
 [[nodiscard]] const char* to_string(ShiftingScope s) noexcept;
@@ -162,6 +169,20 @@ struct Foam {
   /// interFoam's adaptive step: maxCo = maxAlphaCo = this (only in scenes
   /// with [physics] compressible = false, where the step is adaptive).
   double courant = 0.5;
+  /// Absolute tolerance of the pressure solver (p_rgh and its final
+  /// corrector); 0 = the case's own (1e-9 compressibleInterFoam, 1e-6 interFoam).
+  double p_tolerance = 0.;
+  /// PIMPLE pressure correctors per step; 0 = the case's own (1
+  /// compressibleInterFoam, 2 interFoam).
+  int correctors = 0;
+  TimeScheme ddt = TimeScheme::euler;  ///< the time scheme
+  /// The values the case runs with, the case's defaults filled in.
+  [[nodiscard]] double p_tolerance_or(bool compressible) const noexcept {
+    return p_tolerance > 0. ? p_tolerance : compressible ? 1e-9 : 1e-6;
+  }
+  [[nodiscard]] int correctors_or(bool compressible) const noexcept {
+    return correctors > 0 ? correctors : compressible ? 1 : 2;
+  }
 };
 
 /// \brief A validated scene. Built only through `load` or `parse`.
