@@ -404,6 +404,10 @@ Outcome execute(const Run& r, const Tools& tools) {
   } else if (rc == impact::kExitBadScene || rc == impact::kExitUsage) {
     o.state = "refused";
     o.detail = find_line(r.dir / "stderr.txt", "");
+  } else if (r.solver == "foam" && fs::exists(r.dir / "case" / "log.foam-settings") &&
+             find_line(r.dir / "stderr.txt", "foam-settings failed") .find("foam-settings failed") != std::string::npos) {
+    o.state = "refused";  // the case generator refused the scene (e.g. h0 not a whole number of cells)
+    o.detail = find_line(r.dir / "case" / "log.foam-settings", "");
   } else {
     o.state = "failed";
     if (r.solver == "sph") {
@@ -747,7 +751,7 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
 
   // The stability map: one row per group, one column per value, coloured by outcome.
   std::ostringstream d, s;
-  int row = 0;
+  int row = 0, columns = 1;
   std::string ytics;
   for (const auto& G : p.groups) {
     if (G.kind != "stability" || G.runs.empty()) continue;
@@ -758,13 +762,14 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
       d << col << " " << row << " " << code << " \"" << value_text(p.runs[k]) << "\"\n";
       ++col;
     }
+    columns = std::max(columns, col);
     ytics += (ytics.empty() ? "" : ", ") + std::string("'") + G.name + "' " + std::to_string(row);
     ++row;
   }
   impact::compare::write_file(data / "stability.dat", d.str());
   s << "set terminal pngcairo size 1200," << 120 + 70 * row << " font ',10'\nset output 'stability.png'\n"
     << "set title 'Stability map: each run of a sweep, in the order run'\n"
-    << "set ytics (" << ytics << ")\nset yrange [-0.7:" << row - 0.3 << "]\nset xrange [-0.7:8]\nunset xtics\n"
+    << "set ytics (" << ytics << ")\nset yrange [-0.7:" << row - 0.3 << "]\nset xrange [-0.7:" << columns - 0.3 << "]\nunset xtics\n"
     << "set palette defined (0 '#2ca02c', 1 '#d62728', 2 '#ff7f0e', 3 '#9467bd', 4 '#bbbbbb')\nset cbrange [0:4]\n"
     << "unset colorbox\nset key outside bottom horizontal\nset lmargin 22\nset termoption noenhanced\n"
     << "plot 'data/stability.dat' u 1:2:3 w p pt 5 ps 5 lc palette notitle, '' u 1:2:4 w labels offset 0,-1.6 "
