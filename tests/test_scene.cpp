@@ -96,8 +96,8 @@ TEST(Scene, OutOfRangeNamesValueAndRange) {
   const auto e = error_of(replace(kMinimal, "h0 = 0.5", "h0 = -0.5"));
   EXPECT_NE(e.find("[geometry] h0 = -0.5"), std::string::npos) << e;
   EXPECT_NE(e.find("allowed"), std::string::npos) << e;
-  const auto e2 = error_of(kMinimal + "[sph]\ncfl = 2.0\n");
-  EXPECT_NE(e2.find("[sph] cfl = 2"), std::string::npos) << e2;
+  const auto e2 = error_of(kMinimal + "[sph]\ncfl = 2.5\n");
+  EXPECT_NE(e2.find("[sph] cfl = 2.5: out of range"), std::string::npos) << e2;
   const auto e3 = error_of(replace(kMinimal, "c0 = 1400.0", "c0 = 19.0"));
   EXPECT_NE(e3.find("[fluid] c0 = 19: must be at least 2 v0"), std::string::npos) << e3;  // near-sonic impact
 }

@@ -77,7 +77,7 @@ std::vector<Bad> table() {
       {"domain lower than the water", edit("height = 1.00", "height = 0.4"), "[geometry] height = 0.4: out of range"},
       {"sound speed below 2 v0", edit("c0    = 1400.0", "c0 = 19.0"), "[fluid] c0 = 19: must be at least 2 v0"},
       {"cfl zero", edit("cfl       = 0.25", "cfl = 0.0"), "[sph] cfl = 0: out of range"},
-      {"cfl above one", edit("cfl       = 0.25", "cfl = 1.5"), "[sph] cfl = 1.5: out of range"},
+      {"cfl above two", edit("cfl       = 0.25", "cfl = 2.5"), "[sph] cfl = 2.5: out of range"},
       {"gamma below one", edit("gamma = 7.0", "gamma = 0.5"), "[fluid] gamma = 0.5: out of range"},
       {"negative threads", edit("[sph]\n", "[sph]\nthreads = -2\n"), "[sph] threads = -2: out of range"},
       {"eta negative", edit("riemann_eta = 1000.0", "riemann_eta = -1.0"), "[sph] riemann_eta = -1: out of range"},
