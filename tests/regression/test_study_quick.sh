@@ -36,5 +36,9 @@ grep -q "^## Cheapest setting per accuracy level" "$s/study.md" || fail "study.m
 IMPACT_BUILD_DIR="$build" "$build/bench/study" --plan "$root/bench/study.toml" --out "$s" --quick --np 2 > "$tmp/again.log" 2>&1 \
     || { tail -n 20 "$tmp/again.log"; exit 1; }
 grep -q "study: 0 runs made" "$tmp/again.log" || fail "the second call ran again: $(grep 'runs made' "$tmp/again.log")"
+# The budget: with 1 s, the runs not yet made are listed as skipped and none is made
+"$build/bench/study" --plan "$root/bench/study.toml" --out "$tmp/empty" --quick --budget 1 --dry-run > "$tmp/budget.log" 2>&1 \
+    || { cat "$tmp/budget.log"; exit 1; }
+grep -q "skipped (over budget)" "$tmp/budget.log" || fail "a 1 s budget skips nothing: $(tail -n 3 "$tmp/budget.log")"
 tail -n 3 "$tmp/study.log"
 echo "study quick: $(grep -c . "$s/trade.csv") trade rows, $(awk -F, '$4 == "failed"' "$s/stability.csv" | wc -l) failed stability runs"
