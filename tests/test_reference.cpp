@@ -2,8 +2,10 @@
 /// \brief The analytic references against closed forms and their own definitions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "impact/compare/reference.hpp"
 
@@ -91,5 +93,30 @@ TEST(Reference, BoreRoundTrip) {
     EXPECT_NEAR(bore_inflow_speed(0.5, b.h1, 9.81), v0, 1e-10);
     EXPECT_NEAR(b.speed * (b.h1 - 0.5), 0.5 * v0, 1e-10);  // mass across the bore
     EXPECT_NEAR(b.wall_force, 0.5 * 1000. * 9.81 * b.h1 * b.h1, 1e-9);
+  }
+}
+
+/// The series as summed term by term with each cosine computed directly
+/// (brute force): the library's recurrence for the cosines must not move it.
+TEST(Acoustic, MatchesTheTermByTermSum) {
+  const double h0 = 0.5, c0 = 1400., pJ = 1.4e7, pi = std::numbers::pi;
+  const std::vector<double> ys{0.0, 0.01, 0.137, 0.25, 0.49};
+  for (double tau : {0.02, 0.3, 0.9, 1.2, 2.5, 17.}) {
+    const double t = tau * h0 / c0;
+    const auto p = acoustic_wall_pressure(ys, t, h0, c0, pJ);
+    const int N = static_cast<int>(std::clamp(400. / tau, 4000., 400000.));
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+      double S = 0., mean = 0.;
+      int count = 0;
+      for (int n = 0; n < N; ++n) {
+        const double k = (n + 0.5) * pi / h0;
+        S += ((n % 2) ? -2. : 2.) / ((n + 0.5) * pi) * std::cyl_bessel_j(0., k * c0 * t) * std::cos(k * ys[j]);
+        if (n >= N / 2) {
+          mean += S;
+          ++count;
+        }
+      }
+      EXPECT_NEAR(p[j] / pJ, mean / count, 1e-11) << "y " << ys[j] << ", tau " << tau;
+    }
   }
 }

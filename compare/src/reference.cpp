@@ -54,15 +54,32 @@ std::vector<double> acoustic_wall_pressure(const std::vector<double>& ys, double
   // sums over the second half of the range cancels the oscillating tail.
   const double tau = c0 * t / h0;
   const int N = static_cast<int>(std::clamp(400. / tau, 4000., 400000.));
-  std::vector<double> S(ys.size(), 0.), mean(ys.size(), 0.);
+  // cos(k_n y) by rotation from one term to the next (k_{n+1} - k_n = pi / h0),
+  // computed afresh every kReseed terms so the rounding cannot build up.
+  constexpr int kReseed = 256;
+  const std::size_t J = ys.size();
+  std::vector<double> S(J, 0.), mean(J, 0.), c(J), sn(J), cd(J), sd(J);
+  for (std::size_t j = 0; j < J; ++j) {
+    cd[j] = std::cos(pi * ys[j] / h0);
+    sd[j] = std::sin(pi * ys[j] / h0);
+  }
   int count = 0;
   for (int n = 0; n < N; ++n) {
     const double m = (n + 0.5) * pi;
     const double k = m / h0;
     const double aJ = ((n % 2) ? -2. : 2.) / m * std::cyl_bessel_j(0., k * c0 * t);
-    for (std::size_t j = 0; j < ys.size(); ++j) {
-      S[j] += aJ * std::cos(k * ys[j]);
+    if (n % kReseed == 0) {
+      for (std::size_t j = 0; j < J; ++j) {
+        c[j] = std::cos(k * ys[j]);
+        sn[j] = std::sin(k * ys[j]);
+      }
+    }
+    for (std::size_t j = 0; j < J; ++j) {
+      S[j] += aJ * c[j];
       if (n >= N / 2) mean[j] += S[j];
+      const double cn = c[j] * cd[j] - sn[j] * sd[j];
+      sn[j] = sn[j] * cd[j] + c[j] * sd[j];
+      c[j] = cn;
     }
     if (n >= N / 2) ++count;
   }
