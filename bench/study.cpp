@@ -452,6 +452,9 @@ std::vector<Metric> measure(const Run& r) {
         if (std::abs(i.window_s - 0.01) < 1e-12 && i.y == in.scene.probes.heights.front()) {
           const auto v = r.solver == "sph" ? i.sph : i.foam;
           if (v) m.push_back({"impulse_bed", *v, i.cooker_peregrine, *v / i.cooker_peregrine - 1., "P(y) at the bed"});
+        } else if (std::isnan(i.y)) {  // the whole wall: force impulse against the depth integral of P
+          const auto v = r.solver == "sph" ? i.sph : i.foam;
+          if (v) m.push_back({"impulse_wall", *v, i.cooker_peregrine, *v / i.cooker_peregrine - 1., "integral of P(y) over h0"});
         }
       // Run-up at the end: no analytic reference; against the group's reference run (later)
       for (std::size_t k = rec.runup.size(); k-- > 0;)
@@ -577,8 +580,8 @@ std::vector<Point> front(const std::vector<Point>& v) {
   return f;
 }
 
-const std::vector<std::string> kMetrics{"peak",   "bed_plateau", "bed_relief", "impulse_bed",
-                                        "runup",  "bore_h1",     "bore_speed", "wall_force"};
+const std::vector<std::string> kMetrics{"peak",    "bed_plateau", "bed_relief", "impulse_bed", "impulse_wall",
+                                        "runup",   "bore_h1",     "bore_speed", "wall_force"};
 
 struct Fit {
   double order = NAN, r2 = NAN, richardson = NAN;
@@ -805,7 +808,8 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
   o << "Errors: `peak` = field peak at 0.84 h0/c0 / p_J - 1; `bed_plateau`, `bed_relief` = RMS of the bed probe "
        "minus the acoustic series over 0.1-0.9 and 1.05-1.4 h0/c0 (each run's own c0), over p_J; `impulse_bed` = "
        "bed-probe impulse over 0-0.01 s / P(y) - 1 (P, Cooker-Peregrine, is the incompressible limit: over 0.01 "
-       "s the acoustic impulse itself is above it); `runup` = run-up at 0.01 s against the group's finest run (no "
+       "s the acoustic impulse itself is above it); `impulse_wall` = the wall force's impulse over 0-0.01 s "
+       "(still water's hydrostatic part removed) / the integral of P over the depth - 1; `runup` = run-up at 0.01 s against the group's finest run (no "
        "analytic reference); `bore_h1`, `bore_speed`, `wall_force` = the Fr = 0.1 reflected bore against the "
        "jump relation and rho0 g h1^2 / 2.\n\n";
 
