@@ -405,7 +405,7 @@ Outcome execute(const Run& r, const Tools& tools) {
     o.state = "refused";
     o.detail = find_line(r.dir / "stderr.txt", "");
   } else if (r.solver == "foam" && fs::exists(r.dir / "case" / "log.foam-settings") &&
-             find_line(r.dir / "stderr.txt", "foam-settings failed") .find("foam-settings failed") != std::string::npos) {
+             find_line(r.dir / "stderr.txt", "foam-settings failed").find("foam-settings failed") != std::string::npos) {
     o.state = "refused";  // the case generator refused the scene (e.g. h0 not a whole number of cells)
     o.detail = find_line(r.dir / "case" / "log.foam-settings", "");
   } else {
