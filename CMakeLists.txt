@@ -45,7 +45,6 @@ if(IMPACT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(IMPACT_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
-endif()
+# The speed/accuracy study is always built (./Allrun --study); the
+# benchmarks with IMPACT_BUILD_BENCH.
+add_subdirectory(bench)

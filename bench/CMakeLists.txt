@@ -1,15 +1,18 @@
-# Benchmarks: run by hand (build/bench/bench_sph), never by ctest.
-add_executable(bench_sph bench_sph.cpp)
-target_link_libraries(bench_sph PRIVATE impact::sph benchmark::benchmark impact::fast)
-target_compile_definitions(bench_sph PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-# The scheme's energy loss on a standing wave (run by hand: build/bench/standing_wave [periods]).
-add_executable(standing_wave standing_wave.cpp)
-target_link_libraries(standing_wave PRIVATE impact::sph impact::fast)
-
-# The speed/accuracy study (./Allrun --study): bench/study.toml is its plan.
+# The speed/accuracy study (./Allrun --study), always built: bench/study.toml is its plan.
 add_executable(study study.cpp)
 target_link_libraries(study PRIVATE impact::compare impact::scene CLI11::CLI11 tomlplusplus::tomlplusplus
   impact::warnings)
 target_compile_definitions(study PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACT_BUILD_DIR="${PROJECT_BINARY_DIR}")
+
+if(IMPACT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  # Benchmarks: run by hand (build/bench/bench_sph), never by ctest.
+  add_executable(bench_sph bench_sph.cpp)
+  target_link_libraries(bench_sph PRIVATE impact::sph benchmark::benchmark impact::fast)
+  target_compile_definitions(bench_sph PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # The scheme's energy loss on a standing wave (run by hand: build/bench/standing_wave [periods]).
+  add_executable(standing_wave standing_wave.cpp)
+  target_link_libraries(standing_wave PRIVATE impact::sph impact::fast)
+endif()

@@ -5,6 +5,9 @@
 ///        of each physics term and the stability map.
 ///
 ///   study --plan FILE --out DIR [--quick] [--budget S] [--np N] [--dry-run]
+/// Exit: 0 done; 1 a run hung or a finished run could not be read (the
+/// tables are written all the same), or a run could not be started; 2 a bad
+/// command line; 4 a plan that cannot be read or makes no sense.
 ///
 /// The whole budget is stated before the first run (a CT estimate per run
 /// from the scene's particle or cell count and its step estimate); runs
@@ -132,8 +135,13 @@ std::string csv_quote(const std::string& s) {
   return o + "\"";
 }
 
+/// A plan that cannot be read or makes no sense (exit 4, bad input).
+struct PlanError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 [[noreturn]] void plan_error(const fs::path& plan, const std::string& what) {
-  throw std::runtime_error(plan.string() + ": " + what);
+  throw PlanError(plan.string() + ": " + what);
 }
 
 /// The overrides a term adds: the very short term ends at 1.45 h0/c0 of the
@@ -1014,6 +1022,9 @@ int main(int argc, char** argv) {
       return impact::kExitFailed;
     }
     return impact::kExitOk;
+  } catch (const PlanError& e) {
+    std::fprintf(stderr, "study: %s\n", e.what());
+    return impact::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "study: %s\n", e.what());
     return impact::kExitFailed;

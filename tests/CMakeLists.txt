@@ -47,6 +47,12 @@ add_test(NAME compare_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare> -DSPH=$<TARGET_FILE:sph> -DSRC=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compare_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli.cmake)
 set_tests_properties(compare_cli_bad_input PROPERTIES LABELS unit)
+
+# The study command (and ./Allrun --study) on bad input.
+add_test(NAME study_cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:study> -DSRC=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.cmake)
+set_tests_properties(study_cli_bad_input PROPERTIES LABELS unit)
 add_subdirectory(foam)
 add_subdirectory(compare)
 add_subdirectory(regression)
