@@ -71,6 +71,8 @@ struct Run {
   std::vector<std::string> sets;  ///< every override, the term's included
   std::optional<double> value;    ///< the knob's value (as the plan writes it), for sweeps
   double resolution = 0.;         ///< d0 or cell [m]
+  double end_time = 0.;           ///< the run's end (ST) [s]
+  double cells_over_h0 = 0.;      ///< OpenFOAM: cells over the still-water depth
   double est_s = 0.;
   std::string stamp;  ///< what the run depends on (scene text, solver, settings)
   fs::path dir;
@@ -284,6 +286,8 @@ Plan read_plan(const fs::path& file, const fs::path& out, bool quick, std::optio
         for (auto& x : term_sets(G.term, s1)) r.sets.push_back(x);
         const auto s = impact::scene::load(scene, r.sets);
         r.resolution = G.solver == "sph" ? s.sph.d0 : s.foam.cell;
+        r.end_time = s.run.end_time;
+        r.cells_over_h0 = s.geometry.h0 / s.foam.cell;
         r.est_s = estimate(r, s);
       } catch (const std::exception& e) {
         r.refused = e.what();
@@ -668,23 +672,25 @@ std::string cost_csv(const Plan& p, const std::vector<Measured>& M, std::ostring
       const Run& r = p.runs[k];
       const bool ok = M[k].outcome.state == "ok", base_ok = M[b].outcome.state == "ok";
       const double ct = M[k].outcome.ct_s, ctb = M[b].outcome.ct_s;
-      const std::string saved = ok && base_ok ? number(ctb - ct, 4) : "";
-      const std::string pct = ok && base_ok ? number(100. * (ctb - ct) / ctb, 3) : "";
+      const bool both = ok && base_ok;
+      const double pct = 100. * (ctb - ct) / ctb;
+      const std::string saved = both ? number(ctb - ct, 4) : "", pct_text = both ? number(pct, 3) : "";
       std::string changes;
       if (M[k].metrics.empty())
-        o << r.solver << "," << csv_quote(r.label) << "," << (ok ? number(ct, 4) : "") << "," << saved << "," << pct
-          << ",,,," << csv_quote(status_of(M[k])) << "\n";
+        o << r.solver << "," << csv_quote(r.label) << "," << (ok ? number(ct, 4) : "") << "," << saved << ","
+          << pct_text << ",,,," << csv_quote(status_of(M[k])) << "\n";
       for (const auto& m : M[k].metrics) {
-        std::string be;
+        std::optional<double> be;  // the baseline's error of the same metric
         for (const auto& x : M[b].metrics)
-          if (x.name == m.name && std::isfinite(x.error)) be = number(x.error, 4);
-        o << r.solver << "," << csv_quote(r.label) << "," << number(ct, 4) << "," << saved << "," << pct << ","
-          << m.name << "," << (std::isfinite(m.error) ? number(m.error, 4) : "") << "," << be << ",ok\n";
+          if (x.name == m.name && std::isfinite(x.error)) be = x.error;
+        o << r.solver << "," << csv_quote(r.label) << "," << number(ct, 4) << "," << saved << "," << pct_text << ","
+          << m.name << "," << (std::isfinite(m.error) ? number(m.error, 4) : "") << "," << (be ? number(*be, 4) : "")
+          << ",ok\n";
         changes += m.name + " " + (std::isfinite(m.error) ? fmt("%+.2f %%", 100. * m.error) : "-") +
-                   (be.empty() ? "" : " (" + fmt("%+.2f %%", 100. * std::stod(be)) + ")") + "; ";
+                   (be ? " (" + fmt("%+.2f %%", 100. * *be) + ")" : "") + "; ";
       }
       md << "| " << r.solver << " | " << r.label << " | " << (ok ? fmt("%.1f", ct) : "-") << " | "
-         << (pct.empty() ? "-" : fmt("%.0f %%", std::stod(pct))) << " | " << changes << " | " << status_of(M[k])
+         << (both ? fmt("%.0f %%", pct) : "-") << " | " << changes << " | " << status_of(M[k])
          << " |\n";
     }
   }
@@ -709,7 +715,7 @@ std::string stability_csv(const Plan& p, const std::vector<Measured>& M) {
         if (c != ' ' || (!t.empty() && t.back() != ' ')) t += c;
       detail = t;
     }
-    if (M[k].outcome.state == "ok") detail = "ran to ST " + impact::number(impact::scene::load(r.scene, r.sets).run.end_time, 4) +
+    if (M[k].outcome.state == "ok") detail = "ran to ST " + impact::number(r.end_time, 4) +
                                              " s; " + detail;
     o << r.solver << "," << csv_quote(r.group + ": " + r.knob) << "," << csv_quote(value_text(r)) << ","
       << outcome_word(M[k]) << "," << csv_quote(detail) << "\n";
@@ -868,8 +874,7 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
       if (m.name == "bed_relief") re = m.error;
     }
     if (!pl || !re) continue;
-    const auto s = impact::scene::load(r.scene, r.sets);
-    const double n = s.geometry.h0 / s.foam.cell;
+    const double n = r.cells_over_h0;
     if (n < 29.5) continue;
     const bool meets = *pl <= 0.02 && *re <= 0.03;
     if (meets && (!cheapest || M[k].outcome.ct_s < M[*cheapest].outcome.ct_s)) cheapest = k;
