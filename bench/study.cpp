@@ -478,6 +478,13 @@ std::vector<Metric> measure(const Run& r) {
   } else {
     for (const auto& row : t.long_term) {
       if (row.solver != r.solver) continue;
+      // The jet's largest run-up: no analytic reference (a thin sheet leaves the
+      // wall's top corner at a speed the resolution sets); against the group's reference run
+      if (row.regime == "jet") {
+        if (row.runup_m) m.push_back({"jet_runup", *row.runup_m, 0., 0., ""});
+        continue;  // the jump relation describes the jet's flow only once it has settled
+      }
+      if (row.regime != "reflected bore") continue;  // a tank's water column: no theory here
       if (row.h1_m) m.push_back({"bore_h1", *row.h1_m, row.h1_theory_m, *row.h1_m / row.h1_theory_m - 1., "jump relation h1"});
       if (row.bore_speed_mps)
         m.push_back({"bore_speed", *row.bore_speed_mps, row.bore_speed_theory_mps,
@@ -593,7 +600,7 @@ std::vector<Point> front(const std::vector<Point>& v) {
 }
 
 const std::vector<std::string> kMetrics{"peak",    "bed_plateau", "bed_relief", "impulse_bed", "impulse_wall",
-                                        "runup",   "bore_h1",     "bore_speed", "wall_force"};
+                                        "runup",   "jet_runup",   "bore_h1",    "bore_speed", "wall_force"};
 
 struct Fit {
   double order = NAN, r2 = NAN, richardson = NAN;
@@ -824,7 +831,9 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
        "bed-probe impulse over 0-0.01 s / P(y) - 1 (P, Cooker-Peregrine, is the incompressible limit: over 0.01 "
        "s the acoustic impulse itself is above it); `impulse_wall` = the wall force's impulse over 0-0.01 s "
        "(still water's hydrostatic part removed) / the integral of P over the depth - 1; `runup` = run-up at 0.01 s against the group's finest run (no "
-       "analytic reference); `bore_h1`, `bore_speed`, `wall_force` = the Fr = 0.1 reflected bore against the "
+       "analytic reference); `jet_runup` = the largest run-up of the Fr = 2.86 jet against the group's finest run "
+       "(no analytic reference: the sheet leaves the wall's top corner at a speed the resolution sets); "
+       "`bore_h1`, `bore_speed`, `wall_force` = the Fr = 0.1 reflected bore against the "
        "jump relation and rho0 g h1^2 / 2.\n\n";
 
   o << "## Cheapest setting per accuracy level\n\n| metric | solver | within 1 % | within 3 % | within 10 % | "

@@ -86,6 +86,29 @@ TEST(Reference, PressureImpulseClosedForms) {
   EXPECT_NEAR(pressure_impulse(h0 * 0.999999, h0, rho0, v0), 0., 1e-3 * rho0 * v0 * h0);
 }
 
+TEST(Reference, ImpulseSurfaceSpeedIsTheSlopeOfTheSeries) {
+  // Brute force: the 2D pressure impulse P(x, y) summed term by term and
+  // differentiated across the free surface by a centred difference.
+  const double h0 = 0.5, rho0 = 1000., v0 = 6.334, pi = std::numbers::pi;
+  const auto P = [&](double x, double y) {
+    double S = 0.;
+    for (int n = 0; n < 20000; ++n) {
+      const double m = (n + 0.5) * pi;
+      S += ((n % 2) ? -2. : 2.) * std::cos(m * y / h0) * std::exp(-m * x / h0) / (m * m);
+    }
+    return rho0 * v0 * h0 * S;
+  };
+  for (double x : {0.005, 0.0125, 0.05, 0.25, 1.0}) {
+    const double dy = 1e-4 * x;
+    const double brute = -(P(x, h0 + dy) - P(x, h0 - dy)) / (2. * dy) / rho0;
+    EXPECT_NEAR(impulse_surface_speed(x, h0, v0) / brute, 1., 1e-5) << x;
+  }
+  // Near the wall it grows as (2 v0 / pi) ln(4 h0 / (pi x)); far from it it
+  // decays as (4 v0 / pi) exp(-pi x / (2 h0)).
+  EXPECT_NEAR(impulse_surface_speed(1e-6, h0, v0), 2. * v0 / pi * std::log(4. * h0 / (pi * 1e-6)), 1e-6 * v0);
+  EXPECT_NEAR(impulse_surface_speed(4. * h0, h0, v0), 4. * v0 / pi * std::exp(-2. * pi), 1e-4 * v0);
+}
+
 TEST(Reference, BoreRoundTrip) {
   for (double v0 : {0.1, 1., 3.}) {
     const Bore b = reflected_bore(0.5, v0, 9.81, 1000.);

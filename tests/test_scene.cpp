@@ -72,6 +72,23 @@ TEST(Scene, DefaultsAndDerived) {
   EXPECT_NEAR(s.acoustic_time(), 0.5 / 1400., 1e-15);
   EXPECT_NEAR(s.froude(), 10. / std::sqrt(9.81 * 0.5), 1e-12);
   EXPECT_NEAR(s.foam_dt(), 0.3 * 0.01 / 1400., 1e-15);
+  // The water fills the bed, whose back end is open.
+  EXPECT_DOUBLE_EQ(s.geometry.column, 4.);
+  EXPECT_EQ(s.geometry.back, impact::scene::BackEnd::open);
+}
+
+TEST(Scene, DamBreakTank) {
+  // A water column at rest against a back wall, the bed ahead of it dry.
+  std::string t = replace(kMinimal, "v0 = 10.0\nL = 4.0", "v0 = 0.0\nL = 1.6\ncolumn = 0.6\nback = \"wall\"");
+  t = replace(t, "[run]", "[physics]\ncompressible = false\ngravity = true\n[sph]\nd0 = 0.01\n[run]");
+  const auto s = impact::scene::parse(t, "tank.toml");
+  EXPECT_DOUBLE_EQ(s.geometry.column, 0.6);
+  EXPECT_EQ(s.geometry.back, impact::scene::BackEnd::wall);
+  EXPECT_EQ(s.fluid_nx(), 60);  // the column, not the bed
+  EXPECT_EQ(s.fluid_ny(), 50);
+  // Fluid, the bed (0 <= x <= L), two walls with their corners, 3 layers each.
+  const std::size_t nl = 3, wall = 100;  // height 2 h0 = 1 m
+  EXPECT_EQ(s.sph_particle_count(), 60u * 50u + nl * 160u + 2u * (nl * nl + nl * wall));
 }
 
 TEST(Scene, UnknownKeyIsNamed) {

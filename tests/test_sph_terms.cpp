@@ -210,4 +210,35 @@ TEST(Geometry, ParticleCountIsTheSetUps) {
                                {std::string("sph.d0=") + d0});
     EXPECT_EQ(build_impact(s).size(), s.sph_particle_count()) << "d0 = " << d0;
   }
+  const auto inflow = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr0.1.toml", {"sph.d0=0.05"});
+  EXPECT_EQ(build_impact(inflow).size(), inflow.sph_particle_count());
+}
+
+// A tank ([geometry] back = "wall"): the column stands on the bed against a
+// back wall whose face is x = 0; the bed ahead of it is dry.
+TEST(Geometry, TankHasABackWallAndADryBed) {
+  const auto s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml",
+                             {"sph.d0=0.02", "geometry.v0=0.0", "physics.compressible=false",
+                              "physics.pressure_floor=false", "geometry.column=1.0", "geometry.back=\"wall\""});
+  const Particles P = build_impact(s);
+  EXPECT_EQ(P.size(), s.sph_particle_count());
+  const double d0 = 0.02, t = s.boundary_layers() * d0;
+  std::size_t fluid = 0, back = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::fluid) {
+      ++fluid;
+      EXPECT_GT(P.x[i], 0.);
+      EXPECT_LT(P.x[i], 1.);
+      EXPECT_EQ(P.u[i], 0.);
+    } else if (P.x[i] < 0.) {  // behind the back wall's face: the wall and its corner, nothing else
+      EXPECT_EQ(P.kind[i], Kind::wall);
+      EXPECT_GT(P.x[i], -t);
+      if (P.y[i] > 0.) {
+        ++back;
+        EXPECT_EQ(P.nx[i], 1.);
+      }
+    }
+  }
+  EXPECT_EQ(fluid, static_cast<std::size_t>(50 * 25));
+  EXPECT_EQ(back, static_cast<std::size_t>(s.boundary_layers() * 50));  // up to the domain's top, 2 h0
 }

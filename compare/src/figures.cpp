@@ -97,9 +97,13 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
   fs::create_directories(data);
   std::vector<fs::path> out;
   const std::string head = "set terminal pngcairo size 1200,900 font 'Sans,11'\n";
-  const std::string title = s.name + ": Fr = " + g(std::round(100. * s.froude()) / 100.) + ", inflow " +
-                            g(s.geometry.h0) + " m at " + g(s.geometry.v0) + " m/s";
-  const Bore b = reflected_bore(s.geometry.h0, s.geometry.v0, s.fluid.g, s.fluid.rho0);
+  const bool tank = s.geometry.back == scene::BackEnd::wall;
+  const std::string title =
+      tank ? s.name + ": dam break, column " + g(s.geometry.column) + " m x " + g(s.geometry.h0) + " m"
+           : s.name + ": Fr = " + g(std::round(100. * s.froude()) / 100.) + ", inflow " + g(s.geometry.h0) + " m at " +
+                 g(s.geometry.v0) + " m/s";
+  // The bore theory's lines (none for a tank's water column)
+  const Bore b = tank ? Bore{} : reflected_bore(s.geometry.h0, s.geometry.v0, s.fluid.g, s.fluid.rho0);
   auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
   for (const Record* r : in.runs()) {
     std::ostringstream d;
@@ -115,23 +119,27 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
     std::ostringstream gp;
     gp << head << "set output 'long_term.png'\nset multiplot layout 3,1 title '" << title << "'\n"
        << "set grid\nset xrange [0:" << g(s.run.end_time) << "]\nset key top left\nset datafile missing 'NaN'\n"
-       << "set ylabel 'wall force [kN/m]'\nplot " << g(b.wall_force / 1e3)
-       << " w l dt 2 lc rgb '#000000' t 'rho_0 g h_1^2/2 (bore theory)'";
-    for (const Record* r : in.runs())
-      gp << ", 'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver) << "' t '"
-         << short_name(r->solver) << "'";
+       << "set ylabel 'wall force [kN/m]'\nplot ";
+    if (!tank) gp << g(b.wall_force / 1e3) << " w l dt 2 lc rgb '#000000' t 'rho_0 g h_1^2/2 (bore theory)', ";
+    for (std::size_t k = 0; k < in.runs().size(); ++k) {
+      const Record* r = in.runs()[k];
+      gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver)
+         << "' t '" << short_name(r->solver) << "'";
+    }
     gp << "\nset ylabel 'run-up on the wall [m]'\nplot ";
     for (std::size_t k = 0; k < in.runs().size(); ++k) {
       const Record* r = in.runs()[k];
       gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << solver_colour(r->solver)
          << "' t '" << short_name(r->solver) << "'";
     }
-    gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot " << g(b.h1)
-       << " w l dt 2 lc rgb '#000000' t 'h_1 (bore theory)'";
+    gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot ";
+    if (!tank) gp << g(b.h1) << " w l dt 2 lc rgb '#000000' t 'h_1 (bore theory)'";
+    bool first = tank;
     for (const Record* r : in.runs())
-      for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k)
-        gp << ", 'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
+      for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k, first = false)
+        gp << (first ? "" : ", ") << "'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
            << " lc rgb '" << solver_colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
+    if (first) gp << "NaN notitle";  // no gauges and no theory line
     gp << "\nunset multiplot\n";
     write_file(fig / "long_term.gp", gp.str());
     run_gnuplot(fig / "long_term.gp");

@@ -44,6 +44,18 @@ double first_crossing(const std::vector<double>& t, const std::vector<double>& f
   return kNaN;
 }
 
+/// Least-squares slope of f over a <= t <= b; nullopt with fewer than 3 samples there.
+std::optional<double> rise_speed(const std::vector<double>& t, const std::vector<double>& f, double a, double b) {
+  double n = 0., st = 0., sf = 0., stt = 0., stf = 0.;
+  for (std::size_t i = 0; i < t.size() && i < f.size(); ++i) {
+    if (t[i] < a || t[i] > b || !std::isfinite(f[i])) continue;
+    n += 1., st += t[i], sf += f[i], stt += t[i] * t[i], stf += t[i] * f[i];
+  }
+  const double var = stt - st * st / n;
+  if (n < 3. || var <= 0.) return std::nullopt;
+  return (stf - st * sf / n) / var;
+}
+
 std::string pct(double rel) {
   char b[32];
   std::snprintf(b, sizeof b, "%+.1f %%", 100. * rel);
@@ -57,12 +69,13 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   LongTermRow row;
   row.solver = r.solver;
   row.fr = s.froude();
-  row.regime = row.fr > 1. ? "jet" : "reflected bore";
+  const bool tank = G.back == scene::BackEnd::wall;
+  row.regime = tank ? "dam break" : row.fr > 1. ? "jet" : "reflected bore";
   row.ct_s = r.ct_s;
-  const Bore b = reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
-  row.h1_theory_m = b.h1;
-  row.bore_speed_theory_mps = b.speed;
-  row.ref_force_npm = b.wall_force;
+  const Bore b = tank ? Bore{} : reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
+  row.h1_theory_m = tank ? kNaN : b.h1;
+  row.bore_speed_theory_mps = tank ? kNaN : b.speed;
+  row.ref_force_npm = tank ? kNaN : b.wall_force;
   if (r.t.empty()) {
     row.status = "no samples";
     return row;
@@ -76,6 +89,10 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   }
   if (const double F = window_mean(r.t, r.wall_force, t_end - kForceWindow, t_end); std::isfinite(F))
     row.wall_force_npm = F;
+  if (tank) {  // the water column's collapse: no bore theory (the experiments are its reference)
+    row.status = "ok";
+    return row;
+  }
 
   // The bore: its front passes a gauge when the depth there (averaged over
   // 0.1 s: a weak bore is undular) crosses halfway from h0 to the theory's
@@ -96,6 +113,9 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   }
 
   if (row.regime == "jet") {
+    row.first_column_m = 0.5 * (r.solver == "sph" ? s.sph.d0 : s.foam.cell);
+    row.sheet_speed_theory_mps = impulse_surface_speed(row.first_column_m, G.h0, G.v0);
+    row.sheet_speed_mps = rise_speed(r.t, r.runup, G.h0 / G.v0 / 8., 5. * G.h0 / G.v0 / 8.);
     row.status = "ok";
     return row;
   }
@@ -132,7 +152,7 @@ std::optional<EnergyBudget> energy_budget(const scene::Scene& s, const Record& r
   e.loss_rate = T > 0. ? e.dissipated.back() / T : kNaN;
   e.loss_fraction = e.dissipated.back() / (E0 + e.inflow.back());
   const auto& G = s.geometry;
-  if (s.froude() < 1.) {
+  if (s.froude() < 1. && G.back != scene::BackEnd::wall) {
     const Bore b = reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
     const double dh = b.h1 - G.h0;
     e.jump_rate = s.fluid.rho0 * s.fluid.g * G.h0 * (G.v0 + b.speed) * dh * dh * dh / (4. * G.h0 * b.h1);

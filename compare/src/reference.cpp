@@ -110,6 +110,11 @@ double wall_impulse(double h0, double rho0, double v0) {
   return rho0 * v0 * h0 * h0 * S;
 }
 
+double impulse_surface_speed(double x, double h0, double v0) {
+  const double pi = std::numbers::pi;
+  return 2. * v0 / pi * std::log(1. / std::tanh(pi * x / (4. * h0)));
+}
+
 double bore_inflow_speed(double h0, double h1, double g) noexcept {
   return (h1 - h0) * std::sqrt(g * (h1 + h0) / (2. * h1 * h0));
 }

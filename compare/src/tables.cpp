@@ -364,9 +364,9 @@ std::string markdown(const Inputs& in, const Tables& T) {
         << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << fmt("%.4g", r->e_elastic[n]) << " J/m)\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
-      const double v0 = s.geometry.h0 * s.geometry.L;
+      const double v0 = s.geometry.h0 * s.geometry.column;
       o << "- " << long_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
-        << " of h0 L at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
+        << " of h0 column at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
     }
   }
   o << "\n## Very short term: peak of the pressure field p_p [MPa] (error against p_J)\n\n";
@@ -463,9 +463,15 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
   std::ostringstream o;
   auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
   o << "# " << s.name << ": tables\n\n";
-  o << "Scene file `" << in.scene_file << "`: inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0)
-    << " m/s (Fr = " << fmt("%.3g", s.froude()) << ") from x = 0 against the wall at x = L = " << num(G.L)
-    << " m, to " << num(s.run.end_time) << " s; incompressible flow (OpenFOAM interFoam; SPH with the artificial "
+  const bool tank = G.back == scene::BackEnd::wall;
+  o << "Scene file `" << in.scene_file << "`: ";
+  if (tank)
+    o << "a tank 0 <= x <= " << num(G.L) << " m, the water column " << num(G.column) << " m long and " << num(G.h0)
+      << " m deep at v0 = " << num(G.v0) << " m/s collapsing against the wall at x = L";
+  else
+    o << "inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0) << " m/s (Fr = " << fmt("%.3g", s.froude())
+      << ") from x = 0 against the wall at x = L = " << num(G.L) << " m";
+  o << ", to " << num(s.run.end_time) << " s; incompressible flow (OpenFOAM interFoam; SPH with the artificial "
     << "sound speed c0 = " << num(s.fluid.c0) << " m/s).\n\n";
   for (const Record* r : in.runs())
     o << "- " << long_name(r->solver) << ": " << r->settings << "; CT " << seconds(r->ct_s) << " s, " << r->steps
@@ -480,13 +486,13 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
         << ", largest |rho/rho0 - 1| " << fmt("%.2f %%", 100. * d) << "\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
-      const double expected = G.h0 * G.L + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
+      const double expected = G.h0 * G.column + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
       o << "- " << long_name(r->solver) << " water volume at " << fmt("%.3g", r->t.back()) << " s: "
-        << fmt("%.5g", r->water_volume.back()) << " m2/m against h0 (L + v0 t) = " << fmt("%.5g", expected) << " ("
+        << fmt("%.5g", r->water_volume.back()) << " m2/m against h0 (column + v0 t) = " << fmt("%.5g", expected) << " ("
         << pct(r->water_volume.back() / expected - 1.) << ")\n";
     }
   }
-  const Bore b = reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
+  const Bore b = tank ? Bore{} : reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
   o << "\n## Long term: the jet or the reflected bore (long_term.csv)\n\n"
        "| solver | regime | largest run-up [m] | at [s] | h1 at x = " << (s.probes.gauges.empty() ? kNaN : s.probes.gauges[0])
     << " m [m] | h1 further up [m] | bore speed [m/s] | wall force at the end [N/m] | CT [s] | status |\n"
@@ -495,14 +501,35 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
     o << "| " << long_name(r.solver) << " | " << r.regime << " | " << g4(r.runup_m) << " | " << g4(r.runup_t_s) << " | "
       << g4(r.h1_m) << " | " << g4(r.h1_far_m) << " | " << g4(r.bore_speed_mps) << " | " << g4(r.wall_force_npm)
       << " | " << g4(r.ct_s) << " | " << r.status << " |\n";
-  o << "| shallow-water jump | reflected bore | - | - | " << fmt("%.4g", b.h1) << " | " << fmt("%.4g", b.h1) << " | "
-    << fmt("%.4g", b.speed) << " | " << fmt("%.4g", b.wall_force) << " (rho0 g h1^2/2) | - | theory |\n";
+  if (!tank)
+    o << "| shallow-water jump | reflected bore | - | - | " << fmt("%.4g", b.h1) << " | " << fmt("%.4g", b.h1) << " | "
+      << fmt("%.4g", b.speed) << " | " << fmt("%.4g", b.wall_force) << " (rho0 g h1^2/2) | - | theory |\n";
   o << "\nThe bore passes a gauge when the depth there, averaged over 0.1 s, crosses (h0 + h1)/2 of the theory's h1; its speed is "
        "the gauges' distance over the time between; h1 is the mean depth at the gauge nearest the wall from "
        "the time the bore passed the next one to the end (further up: from as long again after). The wall "
        "force is the mean over the run's last 0.1 s. The status judges a reflected bore against theory: "
     << fmt("%.0f", 100. * kBoreHeightTol) << " % on h1, " << fmt("%.0f", 100. * kBoreSpeedTol) << " % on the speed, "
     << fmt("%.0f", 100. * kBoreForceTol) << " % on the force.\n\n";
+  bool jet = false;
+  for (const auto& r : T.long_term) jet = jet || r.regime == "jet";
+  if (jet) {
+    o << "## The jet's sheet against the pressure impulse\n\n"
+         "| solver | first column from the wall [m] | pressure-impulse surface speed there [m/s] | run-up rate over "
+      << fmt("%.3g", G.h0 / G.v0 / 8.) << "-" << fmt("%.3g", 5. * G.h0 / G.v0 / 8.)
+      << " s [m/s] | ratio |\n|---|---|---|---|---|\n";
+    for (const auto& r : T.long_term) {
+      if (r.regime != "jet") continue;
+      o << "| " << long_name(r.solver) << " | " << fmt("%.4g", r.first_column_m) << " | "
+        << fmt("%.4g", r.sheet_speed_theory_mps) << " | " << g4(r.sheet_speed_mps) << " | "
+        << (r.sheet_speed_mps ? fmt("%.2f", *r.sheet_speed_mps / r.sheet_speed_theory_mps) : std::string("-"))
+        << " |\n";
+    }
+    o << "\nIn the incompressible limit the sudden stop leaves the free surface at a distance x from the wall "
+         "rising at (2 v0 / pi) ln coth(pi x / (4 h0)) (the pressure impulse's slope across the surface), "
+         "without bound as x -> 0: the sheet on the wall is as fast as the first column of cells or particles "
+         "lets it be, and its largest run-up grows with the resolution in both solvers. The run-up rate is "
+         "the slope of the run-up over 1/8 to 5/8 of h0 / v0 after the impact (gravity takes g h0 / v0 from it).\n\n";
+  }
   if (const auto& E = T.energy) {
     const std::size_t n = E->t.size() - 1;
     const double E0 = E->kinetic[0] + E->potential[0] + E->elastic[0];

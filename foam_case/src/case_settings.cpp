@@ -61,13 +61,19 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
     throw scene::SceneError(s.source + ": [physics] inflow = true: the compressibleInterFoam case has no "
                             "inlet; an inflow runs with interFoam ([physics] compressible = false)");
   }
-  if (c.incompressible && !s.physics.inflow) {
+  const bool tank = g.back == scene::BackEnd::wall;
+  if (tank && !c.incompressible) {
+    throw scene::SceneError(s.source + ": [geometry] back = \"wall\": the compressibleInterFoam case's back end "
+                            "is open; a tank runs with interFoam ([physics] compressible = false)");
+  }
+  if (c.incompressible && !s.physics.inflow && !tank) {
     throw scene::SceneError(s.source + ": [physics] compressible = false: the interFoam case is the open "
-                            "channel fed at x = 0 and needs [physics] inflow = true");
+                            "channel fed at x = 0 ([physics] inflow = true) or a tank ([geometry] back = \"wall\")");
   }
   c.dx = s.foam.cell;
   c.nx = whole_cells(s, "[geometry] L", g.L, c.dx);
   c.ny_water = whole_cells(s, "[geometry] h0", g.h0, c.dx);
+  (void)whole_cells(s, "[geometry] column", g.column, c.dx);  // the initial water ends on a cell face
   c.y_top = g.height;
   c.z_mid = 0.5 * c.dx;
   // Square cells up to y_fine; the incompressible case grades the rows above
@@ -216,7 +222,8 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   o << "\n// Scene\n";
   put("h0", num(g.h0), "still-water depth [m]");
   put("v0", num(g.v0), "impact velocity toward the wall [m/s]");
-  put("L", num(g.L), "water length; wall face at x = L [m]");
+  put("L", num(g.L), "bed length; wall face at x = L [m]");
+  put("column", num(g.column), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
   put("c0", num(f.c0), "sound speed of the water [m/s]");
   put("rho0", num(f.rho0), "water density at ambient pressure [kg/m3]");
   put("nu", num(f.nu), "kinematic viscosity of the water [m2/s]");
@@ -306,7 +313,9 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   o << "\n// Scene\n";
   put("h0", num(g.h0), "inflow depth and initial depth [m]");
   put("v0", num(g.v0), "inflow velocity and initial velocity toward the wall [m/s]");
-  put("L", num(g.L), "channel length; inlet at x = 0, wall face at x = L [m]");
+  put("L", num(g.L), "channel length; inlet (or a tank's back wall) at x = 0, wall face at x = L [m]");
+  put("column", num(g.column), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
+  put("back", scene::to_string(g.back), "[geometry] back: x = 0 is the open inlet (open) or a wall (wall)");
   put("rho0", num(f.rho0), "water density [kg/m3]");
   put("nu", num(f.nu), "kinematic viscosity of the water [m2/s]");
   put("g", num(grav), "gravity along -y [m/s2] (0 when [physics] gravity = false)");

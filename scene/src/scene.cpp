@@ -56,6 +56,14 @@ const char* to_string(ShiftingScope sc) noexcept {
   return "?";
 }
 
+const char* to_string(BackEnd b) noexcept {
+  switch (b) {
+    case BackEnd::open: return "open";
+    case BackEnd::wall: return "wall";
+  }
+  return "?";
+}
+
 const char* to_string(Escape e) noexcept {
   switch (e) {
     case Escape::stop: return "stop";
@@ -81,7 +89,7 @@ double Scene::pressure_floor() const noexcept {
 }
 
 int Scene::fluid_nx() const noexcept {
-  return static_cast<int>(std::lround(geometry.L / sph.d0));
+  return static_cast<int>(std::lround(geometry.column / sph.d0));
 }
 int Scene::fluid_ny() const noexcept {
   return static_cast<int>(std::lround(geometry.h0 / sph.d0));
@@ -97,10 +105,12 @@ std::size_t Scene::sph_particle_count() const noexcept {
   const std::size_t nx = static_cast<std::size_t>(fluid_nx());
   const std::size_t ny = static_cast<std::size_t>(fluid_ny());
   const std::size_t nb = static_cast<std::size_t>(inflow_layers());
+  const std::size_t bed = static_cast<std::size_t>(std::lround(geometry.L / sph.d0));
   const std::size_t wall = static_cast<std::size_t>(std::lround(geometry.height / sph.d0));
-  // Fluid, the inflow buffer, the bed under them and behind their back end,
-  // corner, wall up to the top.
-  return (nx + nb) * ny + nl * (nx + nb + nl) + nl * nl + nl * wall;
+  const std::size_t back = geometry.back == BackEnd::wall ? nl * nl + nl * wall : 0;
+  // Fluid, the inflow buffer, the bed under them and behind x = 0 (open back
+  // end), corner, wall up to the top; the back wall and its corner.
+  return nx * ny + nb * ny + nl * (bed + nb + (geometry.back == BackEnd::wall ? 0 : nl)) + nl * nl + nl * wall + back;
 }
 std::size_t Scene::sph_inflow_count() const noexcept {
   if (!physics.inflow) return 0;
@@ -235,6 +245,7 @@ void validate(const Scene& s) {
   check_range(w("geometry", "v0"), s.geometry.v0, 0., 1e3, false);
   check_range(w("geometry", "L"), s.geometry.L, 0., 1e4);
   check_range(w("geometry", "height"), s.geometry.height, s.geometry.h0, 1e3);
+  check_range(w("geometry", "column"), s.geometry.column, 0., s.geometry.L);
   check_range(w("fluid", "rho0"), s.fluid.rho0, 0., 1e5);
   check_range(w("fluid", "nu"), s.fluid.nu, 0., 1., false);
   check_range(w("fluid", "g"), s.fluid.g, 0., 100., false);
@@ -265,6 +276,7 @@ void validate(const Scene& s) {
   }
   check_multiple(w("geometry", "L"), s.geometry.L, s.sph.d0, "[sph] d0");
   check_multiple(w("geometry", "h0"), s.geometry.h0, s.sph.d0, "[sph] d0");
+  check_multiple(w("geometry", "column"), s.geometry.column, s.sph.d0, "[sph] d0");
   check_range(w("run", "end_time"), s.run.end_time, 0., 1e3);
   for (double t : s.run.snapshot_times) check_range(w("run", "snapshot_times"), t, 0., s.run.end_time);
   if (!std::is_sorted(s.run.snapshot_times.begin(), s.run.snapshot_times.end())) {
@@ -299,6 +311,14 @@ void validate(const Scene& s) {
   if (s.physics.inflow && s.sph.boundary != Boundary::adami) {
     throw SceneError(w("physics", "inflow") + " = true: needs [sph] boundary = \"adami\" (the buffer "
                      "is fed by the Adami bed; the paper's boundary has no inflow)");
+  }
+  if (s.physics.compressible && !(s.geometry.v0 > 0.)) {
+    throw SceneError(w("geometry", "v0") + " = " + fmt(s.geometry.v0) + ": a compressible scene is the acoustic "
+                     "impact and needs v0 > 0 (water let go at rest, a dam break, runs with compressible = false)");
+  }
+  if (s.physics.inflow && s.geometry.back == BackEnd::wall) {
+    throw SceneError(w("geometry", "back") + " = \"wall\" with [physics] inflow = true: the inflow feeds the "
+                     "channel through x = 0, which a back wall closes");
   }
   if (!s.physics.compressible && s.physics.pressure_floor) {
     throw SceneError(w("physics", "pressure_floor") +
@@ -348,6 +368,9 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.require("L", s.geometry.L);
     s.geometry.height = 2. * s.geometry.h0;  // unless set
     r.get("height", s.geometry.height);
+    s.geometry.column = s.geometry.L;  // unless set
+    r.get("column", s.geometry.column);
+    r.choice("back", s.geometry.back, {BackEnd::open, BackEnd::wall});
     r.reject_unknown();
   }
   {

@@ -124,8 +124,11 @@ int main(int argc, char** argv) {
     std::printf("CT         %.2f s (%.1f ns per particle-step, %.3g pair interactions/s)\n", r.ct_s,
                 1e9 * r.ct_s / (static_cast<double>(r.steps) * static_cast<double>(r.n_fluid + r.n_boundary)),
                 static_cast<double>(r.pairs) / r.ct_s);
-    std::printf("field peak %.4g Pa = %.4f p_J at ST %.4g s, (x, y) = (%.4f, %.4f) m\n", r.peak.p,
-                r.peak.p / s.p_J(), r.peak_time, r.peak.x, r.peak.y);
+    if (s.p_J() > 0.)
+      std::printf("field peak %.4g Pa = %.4f p_J at ST %.4g s, (x, y) = (%.4f, %.4f) m\n", r.peak.p,
+                  r.peak.p / s.p_J(), r.peak_time, r.peak.x, r.peak.y);
+    else
+      std::printf("field peak %.4g Pa at ST %.4g s, (x, y) = (%.4f, %.4f) m\n", r.peak.p, r.peak_time, r.peak.x, r.peak.y);
     std::printf("Mach       %.4f at ST %.4g s; |rho/rho0 - 1| up to %.3g %% at ST %.4g s (c0 %g m/s%s)\n", r.mach,
                 r.mach_time, 100. * r.drho, r.drho_time, s.fluid.c0,
                 s.physics.compressible ? "" : ", artificial");

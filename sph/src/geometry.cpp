@@ -49,13 +49,20 @@ Particles build_impact(const scene::Scene& s) {
 
   Particles P;
   P.reserve(s.sph_particle_count());
-  add_fluid_block(P, 0., L, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
+  add_fluid_block(P, 0., s.geometry.column, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
   // The inflow buffer behind x = 0 ([physics] inflow).
   const InflowBuffer inflow(s);
   inflow.populate(P, eos);
-  // Bed under the water and the buffer, extended behind them by the boundary thickness.
-  const Real back = s.inflow_layers() * d0 + t;
-  add_boundary_block(P, Kind::bed, -back, L, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  if (s.geometry.back == scene::BackEnd::wall) {
+    // A tank's back wall (face x = 0) up to the top, and its corner below the bed.
+    add_boundary_block(P, Kind::bed, 0., L, -t, 0., d0, rho0, 0., 1., eos, hydro);
+    add_boundary_block(P, Kind::wall, -t, 0., -t, 0., d0, rho0, 0., 0., eos, hydro);
+    add_boundary_block(P, Kind::wall, -t, 0., 0., top, d0, rho0, 1., 0., eos, hydro);
+  } else {
+    // Bed under the water and the buffer, extended behind them by the boundary thickness.
+    const Real back = s.inflow_layers() * d0 + t;
+    add_boundary_block(P, Kind::bed, -back, L, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  }
   // Corner (below the bed face, behind the wall face): part of the wall, no normal.
   add_boundary_block(P, Kind::wall, L, L + t, -t, 0., d0, rho0, 0., 0., eos, hydro);
   // Wall up to the top of the Eulerian domain.

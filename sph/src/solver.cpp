@@ -51,7 +51,10 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   viscosity_ = {19.6 * s.fluid.nu, 0.01 * h * h};
   riemann_ = {c0, s.sph.riemann_eta / c0};
   lennard_jones_ = {s.sph.lj_D, s.sph.d0, s.sph.lj_p1, s.sph.lj_p2};
-  shifting_.coeff = 4. * h * s.geometry.v0;
+  // The flow's speed scale: v0, or for water let go at rest (a dam break) the
+  // collapsing column's front speed 2 sqrt(g h0).
+  const double u_scale = s.geometry.v0 > 0. ? s.geometry.v0 : 2. * std::sqrt(s.fluid.g * s.geometry.h0);
+  shifting_.coeff = 4. * h * u_scale;
   shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
   shifting_.max_step = 0.05 * h;
 

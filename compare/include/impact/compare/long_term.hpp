@@ -29,6 +29,11 @@ struct LongTermRow {
   double ref_force_npm = 0.;
   std::optional<double> ct_s;
   std::string status;
+  /// The jet only: how fast the run-up climbs over 1/8 to 5/8 of h0 / v0 after
+  /// the impact (least squares), against the pressure impulse's surface speed
+  /// at the first column of particles or cells (half a d0 or a cell from the wall).
+  std::optional<double> sheet_speed_mps;
+  double sheet_speed_theory_mps = 0., first_column_m = 0.;
 };
 
 /// \brief The SPH energy budget per width [J/m]: E = kinetic + potential +

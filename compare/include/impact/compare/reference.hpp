@@ -44,6 +44,14 @@ struct TaitShock {
 [[nodiscard]] double pressure_impulse(double y, double h0, double rho0, double v0);
 /// Wall impulse per width, the integral of P over the depth, from the series [N s / m].
 [[nodiscard]] double wall_impulse(double h0, double rho0, double v0);
+/// \brief The free surface's upward speed just after the sudden stop, at a
+///        distance x from the wall (incompressible limit): -(1/rho0) dP/dy at
+///        y = h0 of the same problem's P(x, y) = rho0 v0 h0 sum_n 2 (-1)^n
+///        cos(k_n y) exp(-k_n x) / ((n + 1/2) pi)^2, summed in closed form:
+///        (2 v0 / pi) ln coth(pi x / (4 h0)) [m/s]. It grows without bound as
+///        x -> 0: the sheet that leaves the wall's top corner is as fast as the
+///        first cell or particle column lets it be.
+[[nodiscard]] double impulse_surface_speed(double x, double h0, double v0);
 
 /// \brief Shallow-water bore reflected from the wall: depth h1 behind it
 ///        solves v0 = (h1 - h0) sqrt(g (h1 + h0) / (2 h1 h0)).

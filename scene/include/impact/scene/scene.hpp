@@ -54,14 +54,27 @@ enum class TimeScheme {
 [[nodiscard]] const char* to_string(ShiftingScope s) noexcept;
 [[nodiscard]] const char* to_string(SmoothingKernel k) noexcept;
 
-/// [geometry]: the layer of water and the wall.
+/// What closes the domain at x = 0 ([geometry] back).
+enum class BackEnd {
+  open,  ///< nothing: the layer's back end is free (or the inflow feeds it)
+  wall,  ///< a free-slip wall with its face at x = 0 (a tank)
+};
+
+[[nodiscard]] const char* to_string(BackEnd b) noexcept;
+
+/// [geometry]: the water, the bed and the walls. The bed runs from x = 0 to
+/// the wall face at x = L; the water fills 0 <= x <= column, 0 <= y <= h0 and
+/// moves at v0 toward the wall (a dam break: v0 = 0, back = "wall",
+/// column < L, the bed ahead of the column dry).
 struct Geometry {
   double h0 = 0.5;  ///< still-water depth [m]
   double v0 = 10.;  ///< impact velocity toward the wall [m/s]
-  double L = 4.;    ///< length of the water layer; the wall face sits at x = L [m]
+  double L = 4.;    ///< length of the bed; the wall face sits at x = L [m]
   /// Height of the domain above the bed: the top of the SPH wall and of the
   /// Eulerian domain (air above the water up to here) [m]; 2 h0 when unset.
   double height = 1.;
+  double column = 4.;  ///< the water's length from x = 0 [m]; L when unset
+  BackEnd back = BackEnd::open;
 };
 
 /// [fluid]: water properties.
@@ -216,7 +229,7 @@ struct Scene {
   [[nodiscard]] double hydrostatic(double y) const noexcept;
   /// Froude number v0 / sqrt(g h0).
   [[nodiscard]] double froude() const noexcept;
-  /// Fluid lattice columns and rows.
+  /// Fluid lattice columns (over [geometry] column) and rows.
   [[nodiscard]] int fluid_nx() const noexcept;
   [[nodiscard]] int fluid_ny() const noexcept;
   /// Boundary layers needed to fill the kernel support 2h.
@@ -225,7 +238,7 @@ struct Scene {
   /// without [physics] inflow.
   [[nodiscard]] int inflow_layers() const noexcept;
   /// Particles of the impact set-up, fluid and boundary (bed, corner, wall up
-  /// to height, the inflow buffer).
+  /// to height, the inflow buffer, the back wall and its corner).
   [[nodiscard]] std::size_t sph_particle_count() const noexcept;
   /// Particles the inflow brings in over the whole run (0 without inflow).
   [[nodiscard]] std::size_t sph_inflow_count() const noexcept;

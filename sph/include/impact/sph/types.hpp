@@ -13,7 +13,7 @@ using Vec2 = Eigen::Matrix<Real, 2, 1>;
 /// Particle kinds. Boundary particles never move; the inflow buffer moves at v0.
 enum class Kind : std::uint8_t {
   fluid = 0,
-  wall = 1,    ///< the vertical wall (face at x = L), corner included
+  wall = 1,    ///< a vertical wall (the one the water hits, face x = L; a tank's back wall, face x = 0), corners included
   bed = 2,     ///< the flat bed (face at y = 0)
   inflow = 3,  ///< the inflow buffer behind x = 0: water of imposed state, moving at v0
 };
