@@ -243,6 +243,38 @@ TEST(FoamSettings, InflowNeedsTheIncompressibleCase) {
   }
 }
 
+TEST(FoamSettings, TankClosesTheBackEndAndFillsTheColumn) {
+  const auto tank = scene::load(std::string(IMPACT_SOURCE_DIR) + "/tests/regression/tiny-dam.toml");
+  const auto e = entries(case_settings(tank));
+  EXPECT_EQ(e.at("solver"), "interFoam");
+  EXPECT_EQ(e.at("back"), "wall");
+  EXPECT_EQ(e.at("backPatch"), "wall");
+  expect_rel(number(e, "column"), 0.05);
+  expect_rel(number(e, "L"), 0.3);
+  // The open channel's inlet stays a patch.
+  const auto fr01 = entries(case_settings(scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr0.1.toml")));
+  EXPECT_EQ(fr01.at("back"), "open");
+  EXPECT_EQ(fr01.at("backPatch"), "patch");
+  // A column that ends inside a cell, and a compressible tank, are refused.
+  try {
+    (void)case_settings(scene::load(std::string(IMPACT_SOURCE_DIR) + "/tests/regression/tiny-dam.toml",
+                                    {"foam.cell=0.004", "geometry.column=0.05"}));
+    FAIL() << "a column of 12.5 cells was accepted";
+  } catch (const scene::SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("[geometry] column"), std::string::npos) << err.what();
+  }
+  scene::Scene c = tank;
+  c.physics.compressible = true;
+  c.geometry.v0 = 0.5;
+  c.foam.courant = 0.5;
+  try {
+    (void)case_settings(c);
+    FAIL() << "a compressible tank was accepted";
+  } catch (const scene::SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("a tank runs with interFoam"), std::string::npos) << err.what();
+  }
+}
+
 TEST(FoamSettings, EndAndTimeStepOverridesChangeOnlyTheCase) {
   const std::string scene_file = std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml";
   const auto [rc, out] = run(std::string(FOAM_SETTINGS_BIN) + " " + scene_file + " --end 2e-4 --dt 1e-6");
