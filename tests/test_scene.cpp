@@ -73,7 +73,7 @@ TEST(Scene, DefaultsAndDerived) {
   EXPECT_NEAR(s.froude(), 10. / std::sqrt(9.81 * 0.5), 1e-12);
   EXPECT_NEAR(s.foam_dt(), 0.3 * 0.01 / 1400., 1e-15);
   // The water fills the bed, whose back end is open.
-  EXPECT_DOUBLE_EQ(s.geometry.column, 4.);
+  EXPECT_DOUBLE_EQ(s.geometry.water_length(), 4.);
   EXPECT_EQ(s.geometry.back, impact::scene::BackEnd::open);
 }
 
@@ -82,7 +82,7 @@ TEST(Scene, DamBreakTank) {
   std::string t = replace(kMinimal, "v0 = 10.0\nL = 4.0", "v0 = 0.0\nL = 1.6\ncolumn = 0.6\nback = \"wall\"");
   t = replace(t, "[run]", "[physics]\ncompressible = false\ngravity = true\n[sph]\nd0 = 0.01\n[run]");
   const auto s = impact::scene::parse(t, "tank.toml");
-  EXPECT_DOUBLE_EQ(s.geometry.column, 0.6);
+  EXPECT_DOUBLE_EQ(s.geometry.water_length(), 0.6);
   EXPECT_EQ(s.geometry.back, impact::scene::BackEnd::wall);
   EXPECT_EQ(s.fluid_nx(), 60);  // the column, not the bed
   EXPECT_EQ(s.fluid_ny(), 50);

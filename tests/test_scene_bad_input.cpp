@@ -106,6 +106,7 @@ std::vector<Bad> table() {
       {"unknown kernel", edit("h_over_d0 = 1.3", "h_over_d0 = 1.3\nkernel = \"gauss\""), "allowed \"cubic_spline\" or \"wendland\""},
       {"unknown shifting scope", edit("front     = \"riemann\"", "front = \"riemann\"\nshifting_scope = \"surface\""), "allowed \"tension\" or \"all\""},
       {"column longer than the bed", edit("L  = 4.00", "L  = 4.00\ncolumn = 5.0"), "[geometry] column = 5: out of range"},
+      {"empty column", edit("L  = 4.00", "L  = 4.00\ncolumn = 0.0"), "[geometry] column = 0: out of range"},
       {"column off the lattice", edit("L  = 4.00", "L  = 4.00\ncolumn = 1.0025"),
        "[geometry] column = 1.0025: must be a whole multiple of [sph] d0"},
       {"unknown back end", edit("L  = 4.00", "L  = 4.00\nback = \"closed\""), "[geometry] back = \"closed\": allowed \"open\" or \"wall\""},

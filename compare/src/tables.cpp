@@ -364,7 +364,7 @@ std::string markdown(const Inputs& in, const Tables& T) {
         << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << fmt("%.4g", r->e_elastic[n]) << " J/m)\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
-      const double v0 = s.geometry.h0 * s.geometry.column;
+      const double v0 = s.geometry.h0 * s.geometry.water_length();
       o << "- " << long_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
         << " of h0 column at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
     }
@@ -466,7 +466,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
   const bool tank = G.back == scene::BackEnd::wall;
   o << "Scene file `" << in.scene_file << "`: ";
   if (tank)
-    o << "a tank 0 <= x <= " << num(G.L) << " m, the water column " << num(G.column) << " m long and " << num(G.h0)
+    o << "a tank 0 <= x <= " << num(G.L) << " m, the water column " << num(G.water_length()) << " m long and " << num(G.h0)
       << " m deep at v0 = " << num(G.v0) << " m/s collapsing against the wall at x = L";
   else
     o << "inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0) << " m/s (Fr = " << fmt("%.3g", s.froude())
@@ -486,7 +486,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
         << ", largest |rho/rho0 - 1| " << fmt("%.2f %%", 100. * d) << "\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
-      const double expected = G.h0 * G.column + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
+      const double expected = G.h0 * G.water_length() + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
       o << "- " << long_name(r->solver) << " water volume at " << fmt("%.3g", r->t.back()) << " s: "
         << fmt("%.5g", r->water_volume.back()) << " m2/m against h0 (column + v0 t) = " << fmt("%.5g", expected) << " ("
         << pct(r->water_volume.back() / expected - 1.) << ")\n";

@@ -73,7 +73,7 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   c.dx = s.foam.cell;
   c.nx = whole_cells(s, "[geometry] L", g.L, c.dx);
   c.ny_water = whole_cells(s, "[geometry] h0", g.h0, c.dx);
-  (void)whole_cells(s, "[geometry] column", g.column, c.dx);  // the initial water ends on a cell face
+  (void)whole_cells(s, "[geometry] column", g.water_length(), c.dx);  // the initial water ends on a cell face
   c.y_top = g.height;
   c.z_mid = 0.5 * c.dx;
   // Square cells up to y_fine; the incompressible case grades the rows above
@@ -223,7 +223,7 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   put("h0", num(g.h0), "still-water depth [m]");
   put("v0", num(g.v0), "impact velocity toward the wall [m/s]");
   put("L", num(g.L), "bed length; wall face at x = L [m]");
-  put("column", num(g.column), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
+  put("column", num(g.water_length()), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
   put("c0", num(f.c0), "sound speed of the water [m/s]");
   put("rho0", num(f.rho0), "water density at ambient pressure [kg/m3]");
   put("nu", num(f.nu), "kinematic viscosity of the water [m2/s]");
@@ -314,7 +314,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   put("h0", num(g.h0), "inflow depth and initial depth [m]");
   put("v0", num(g.v0), "inflow velocity and initial velocity toward the wall [m/s]");
   put("L", num(g.L), "channel length; inlet (or a tank's back wall) at x = 0, wall face at x = L [m]");
-  put("column", num(g.column), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
+  put("column", num(g.water_length()), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
   put("back", scene::to_string(g.back), "[geometry] back: x = 0 is the open inlet (open) or a wall (wall)");
   put("backPatch", g.back == scene::BackEnd::wall ? "wall" : "patch", "the mesh type of the two x = 0 patches");
   put("rho0", num(f.rho0), "water density [kg/m3]");

@@ -89,7 +89,7 @@ double Scene::pressure_floor() const noexcept {
 }
 
 int Scene::fluid_nx() const noexcept {
-  return static_cast<int>(std::lround(geometry.column / sph.d0));
+  return static_cast<int>(std::lround(geometry.water_length() / sph.d0));
 }
 int Scene::fluid_ny() const noexcept {
   return static_cast<int>(std::lround(geometry.h0 / sph.d0));
@@ -245,7 +245,7 @@ void validate(const Scene& s) {
   check_range(w("geometry", "v0"), s.geometry.v0, 0., 1e3, false);
   check_range(w("geometry", "L"), s.geometry.L, 0., 1e4);
   check_range(w("geometry", "height"), s.geometry.height, s.geometry.h0, 1e3);
-  check_range(w("geometry", "column"), s.geometry.column, 0., s.geometry.L);
+  check_range(w("geometry", "column"), s.geometry.water_length(), 0., s.geometry.L);
   check_range(w("fluid", "rho0"), s.fluid.rho0, 0., 1e5);
   check_range(w("fluid", "nu"), s.fluid.nu, 0., 1., false);
   check_range(w("fluid", "g"), s.fluid.g, 0., 100., false);
@@ -276,7 +276,7 @@ void validate(const Scene& s) {
   }
   check_multiple(w("geometry", "L"), s.geometry.L, s.sph.d0, "[sph] d0");
   check_multiple(w("geometry", "h0"), s.geometry.h0, s.sph.d0, "[sph] d0");
-  check_multiple(w("geometry", "column"), s.geometry.column, s.sph.d0, "[sph] d0");
+  check_multiple(w("geometry", "column"), s.geometry.water_length(), s.sph.d0, "[sph] d0");
   check_range(w("run", "end_time"), s.run.end_time, 0., 1e3);
   for (double t : s.run.snapshot_times) check_range(w("run", "snapshot_times"), t, 0., s.run.end_time);
   if (!std::is_sorted(s.run.snapshot_times.begin(), s.run.snapshot_times.end())) {
@@ -368,8 +368,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.require("L", s.geometry.L);
     s.geometry.height = 2. * s.geometry.h0;  // unless set
     r.get("height", s.geometry.height);
-    s.geometry.column = s.geometry.L;  // unless set
-    r.get("column", s.geometry.column);
+    if (r.get("column", s.geometry.column) && !(s.geometry.column > 0.))  // unset: the whole bed
+      check_range(source + ": [geometry] column", s.geometry.column, 0., s.geometry.L);
     r.choice("back", s.geometry.back, {BackEnd::open, BackEnd::wall});
     r.reject_unknown();
   }

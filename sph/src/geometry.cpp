@@ -49,7 +49,7 @@ Particles build_impact(const scene::Scene& s) {
 
   Particles P;
   P.reserve(s.sph_particle_count());
-  add_fluid_block(P, 0., s.geometry.column, 0., h0, d0, s.geometry.v0, 0., eos, hydro);
+  add_fluid_block(P, 0., s.geometry.water_length(), 0., h0, d0, s.geometry.v0, 0., eos, hydro);
   // The inflow buffer behind x = 0 ([physics] inflow).
   const InflowBuffer inflow(s);
   inflow.populate(P, eos);

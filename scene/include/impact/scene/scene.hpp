@@ -73,8 +73,10 @@ struct Geometry {
   /// Height of the domain above the bed: the top of the SPH wall and of the
   /// Eulerian domain (air above the water up to here) [m]; 2 h0 when unset.
   double height = 1.;
-  double column = 4.;  ///< the water's length from x = 0 [m]; L when unset
+  double column = 0.;  ///< the water's length from x = 0 [m]; 0 (unset) = L
   BackEnd back = BackEnd::open;
+  /// The water's initial length from x = 0: column, or L when unset.
+  [[nodiscard]] double water_length() const noexcept { return column > 0. ? column : L; }
 };
 
 /// [fluid]: water properties.
