@@ -97,7 +97,7 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
   fs::create_directories(data);
   std::vector<fs::path> out;
   const std::string head = "set terminal pngcairo size 1200,900 font 'Sans,11'\n";
-  const bool tank = s.geometry.back == scene::BackEnd::wall;
+  const bool tank = s.geometry.tank();
   const std::string title =
       tank ? s.name + ": dam break, column " + g(s.geometry.water_length()) + " m x " + g(s.geometry.h0) + " m"
            : s.name + ": Fr = " + g(std::round(100. * s.froude()) / 100.) + ", inflow " + g(s.geometry.h0) + " m at " +

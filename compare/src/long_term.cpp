@@ -69,13 +69,13 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   LongTermRow row;
   row.solver = r.solver;
   row.fr = s.froude();
-  const bool tank = G.back == scene::BackEnd::wall;
+  const bool tank = G.tank();
   row.regime = tank ? "dam break" : row.fr > 1. ? "jet" : "reflected bore";
   row.ct_s = r.ct_s;
-  const Bore b = tank ? Bore{} : reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
-  row.h1_theory_m = tank ? kNaN : b.h1;
-  row.bore_speed_theory_mps = tank ? kNaN : b.speed;
-  row.ref_force_npm = tank ? kNaN : b.wall_force;
+  const Bore b = tank ? Bore{kNaN, kNaN, kNaN, kNaN} : reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
+  row.h1_theory_m = b.h1;
+  row.bore_speed_theory_mps = b.speed;
+  row.ref_force_npm = b.wall_force;
   if (r.t.empty()) {
     row.status = "no samples";
     return row;
@@ -152,7 +152,7 @@ std::optional<EnergyBudget> energy_budget(const scene::Scene& s, const Record& r
   e.loss_rate = T > 0. ? e.dissipated.back() / T : kNaN;
   e.loss_fraction = e.dissipated.back() / (E0 + e.inflow.back());
   const auto& G = s.geometry;
-  if (s.froude() < 1. && G.back != scene::BackEnd::wall) {
+  if (s.froude() < 1. && !G.tank()) {
     const Bore b = reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
     const double dh = b.h1 - G.h0;
     e.jump_rate = s.fluid.rho0 * s.fluid.g * G.h0 * (G.v0 + b.speed) * dh * dh * dh / (4. * G.h0 * b.h1);

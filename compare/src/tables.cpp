@@ -463,7 +463,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
   std::ostringstream o;
   auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
   o << "# " << s.name << ": tables\n\n";
-  const bool tank = G.back == scene::BackEnd::wall;
+  const bool tank = G.tank();
   o << "Scene file `" << in.scene_file << "`: ";
   if (tank)
     o << "a tank 0 <= x <= " << num(G.L) << " m, the water column " << num(G.water_length()) << " m long and " << num(G.h0)

@@ -61,7 +61,7 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
     throw scene::SceneError(s.source + ": [physics] inflow = true: the compressibleInterFoam case has no "
                             "inlet; an inflow runs with interFoam ([physics] compressible = false)");
   }
-  const bool tank = g.back == scene::BackEnd::wall;
+  const bool tank = g.tank();
   if (tank && !c.incompressible) {
     throw scene::SceneError(s.source + ": [geometry] back = \"wall\": the compressibleInterFoam case's back end "
                             "is open; a tank runs with interFoam ([physics] compressible = false)");
@@ -316,7 +316,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   put("L", num(g.L), "channel length; inlet (or a tank's back wall) at x = 0, wall face at x = L [m]");
   put("column", num(g.water_length()), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
   put("back", scene::to_string(g.back), "[geometry] back: x = 0 is the open inlet (open) or a wall (wall)");
-  put("backPatch", g.back == scene::BackEnd::wall ? "wall" : "patch", "the mesh type of the two x = 0 patches");
+  put("backPatch", g.tank() ? "wall" : "patch", "the mesh type of the two x = 0 patches");
   put("rho0", num(f.rho0), "water density [kg/m3]");
   put("nu", num(f.nu), "kinematic viscosity of the water [m2/s]");
   put("g", num(grav), "gravity along -y [m/s2] (0 when [physics] gravity = false)");

@@ -107,10 +107,10 @@ std::size_t Scene::sph_particle_count() const noexcept {
   const std::size_t nb = static_cast<std::size_t>(inflow_layers());
   const std::size_t bed = static_cast<std::size_t>(std::lround(geometry.L / sph.d0));
   const std::size_t wall = static_cast<std::size_t>(std::lround(geometry.height / sph.d0));
-  const std::size_t back = geometry.back == BackEnd::wall ? nl * nl + nl * wall : 0;
-  // Fluid, the inflow buffer, the bed under them and behind x = 0 (open back
-  // end), corner, wall up to the top; the back wall and its corner.
-  return nx * ny + nb * ny + nl * (bed + nb + (geometry.back == BackEnd::wall ? 0 : nl)) + nl * nl + nl * wall + back;
+  // Fluid, the inflow buffer, the bed under them (behind x = 0 too at an
+  // open back end), corner, wall up to the top; a tank's back wall and its corner.
+  const std::size_t ends = geometry.tank() ? 2 : 1, behind = geometry.tank() ? 0 : nl;
+  return (nx + nb) * ny + nl * (bed + nb + behind) + ends * (nl * nl + nl * wall);
 }
 std::size_t Scene::sph_inflow_count() const noexcept {
   if (!physics.inflow) return 0;
@@ -316,7 +316,7 @@ void validate(const Scene& s) {
     throw SceneError(w("geometry", "v0") + " = " + fmt(s.geometry.v0) + ": a compressible scene is the acoustic "
                      "impact and needs v0 > 0 (water let go at rest, a dam break, runs with compressible = false)");
   }
-  if (s.physics.inflow && s.geometry.back == BackEnd::wall) {
+  if (s.physics.inflow && s.geometry.tank()) {
     throw SceneError(w("geometry", "back") + " = \"wall\" with [physics] inflow = true: the inflow feeds the "
                      "channel through x = 0, which a back wall closes");
   }

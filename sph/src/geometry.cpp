@@ -53,7 +53,7 @@ Particles build_impact(const scene::Scene& s) {
   // The inflow buffer behind x = 0 ([physics] inflow).
   const InflowBuffer inflow(s);
   inflow.populate(P, eos);
-  if (s.geometry.back == scene::BackEnd::wall) {
+  if (s.geometry.tank()) {
     // A tank's back wall (face x = 0) up to the top, and its corner below the bed.
     add_boundary_block(P, Kind::bed, 0., L, -t, 0., d0, rho0, 0., 1., eos, hydro);
     add_boundary_block(P, Kind::wall, -t, 0., -t, 0., d0, rho0, 0., 0., eos, hydro);

@@ -77,6 +77,8 @@ struct Geometry {
   BackEnd back = BackEnd::open;
   /// The water's initial length from x = 0: column, or L when unset.
   [[nodiscard]] double water_length() const noexcept { return column > 0. ? column : L; }
+  /// A closed tank: a wall at x = 0 (a dam break), no bore theory.
+  [[nodiscard]] bool tank() const noexcept { return back == BackEnd::wall; }
 };
 
 /// [fluid]: water properties.
