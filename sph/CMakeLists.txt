@@ -6,6 +6,7 @@ add_library(impact_sph
   src/cell_list.cpp
   src/pair_list.cpp
   src/solver.cpp
+  src/term_power.cpp
   src/integrator.cpp
   src/adami_wall.cpp
   src/observables.cpp

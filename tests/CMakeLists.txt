@@ -16,6 +16,11 @@ target_link_libraries(test_sph_terms PRIVATE impact::sph impact::compare impact:
 target_compile_definitions(test_sph_terms PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_sph_terms PROPERTIES LABELS physics ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The power of each SPH term (Solver::term_power) against the energy it moves.
+add_executable(test_term_power test_term_power.cpp)
+target_link_libraries(test_term_power PRIVATE impact::sph GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_term_power PROPERTIES LABELS physics ENVIRONMENT OMP_NUM_THREADS=1)
+
 add_executable(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE impact::compare GTest::gtest_main impact::warnings)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)
@@ -35,6 +40,11 @@ add_executable(test_compare_tables test_compare_tables.cpp)
 target_link_libraries(test_compare_tables PRIVATE impact::compare impact::scene GTest::gtest_main impact::warnings)
 target_compile_definitions(test_compare_tables PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_compare_tables PROPERTIES LABELS unit)
+
+add_executable(test_experiment test_experiment.cpp)
+target_link_libraries(test_experiment PRIVATE impact::compare impact::scene GTest::gtest_main impact::warnings)
+target_compile_definitions(test_experiment PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_experiment PROPERTIES LABELS unit)
 
 # The sph command on bad input.
 add_test(NAME sph_cli_bad_input

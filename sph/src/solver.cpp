@@ -73,7 +73,8 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   const std::size_t cap = n + s.sph_inflow_count();
   P_.reserve(cap);
   scratch_.reserve(cap);
-  for (auto* a : {&rates_, &predicted_}) a->reserve(cap);
+  for (auto* a : {&rates_, &predicted_, &term_rates_}) a->reserve(cap);
+  term_r2min_.reserve(cap);
   sides_.reserve(cap);
   r2min_.reserve(cap);
   fluid_.reserve(cap);

@@ -42,6 +42,12 @@ struct SolverOptions {
   Real skin_over_h = 0.2;  ///< pair-list skin [h]: 0.2 h is about 60 steps at 10 m/s, c0 = 1400
 };
 
+/// \brief The power of one physics term on the fluid (Solver::term_power).
+struct TermPower {
+  const char* name;   ///< the term, e.g. "pressure"
+  Real watts_per_m;   ///< [W/m]
+};
+
 /// \brief The SPH solver.
 class Solver {
  public:
@@ -83,6 +89,18 @@ class Solver {
   /// \brief Rates of the current state (for tests).
   const Rates& compute_rates_now();
 
+  /// \brief The power of each term the scene has on, in the current state,
+  ///        for an energy budget: per term, one pair pass with that term
+  ///        alone, then sum over the fluid of m (u ax + v ay) + m (p / rho)
+  ///        d(log rho)/dt (mechanical plus elastic, de/dt = (p / rho^2)
+  ///        drho/dt with the EOS pressure, as energy() counts it); the last
+  ///        entry, with gravity on, is gravity's, -g sum m v = -dE_pot/dt.
+  ///        The sum of all is d(E_kin + E_elastic)/dt of the rates; without
+  ///        gravity's, d(E_kin + E_pot + E_elastic)/dt. No allocation after
+  ///        the first call; step() never calls it. The view is valid
+  ///        until the next call.
+  const std::vector<TermPower>& term_power();
+
  private:
   using PairPass = std::uint64_t (Solver::*)(Rates&);
 
@@ -120,6 +138,9 @@ class Solver {
   InflowBuffer inflow_;  // [physics] inflow
   Rates rates_;      // at step n
   Rates predicted_;  // at the predicted state
+  Rates term_rates_;               // term_power(): one term's rates
+  std::vector<Real> term_r2min_;   // term_power(): the pass's nearest pairs (r2min_ left as it was)
+  std::vector<TermPower> term_powers_;
   PairPass pass_ = nullptr;
   PairPass pass_shift_ = nullptr;  // the same terms and the shifting's sums
 
