@@ -167,6 +167,91 @@ INSTANTIATE_TEST_SUITE_P(Boundaries, HydrostaticTank,
                          [](const auto& p) { return std::string(name_of(p.param)); });
 
 // ---------------------------------------------------------------------------
+// A still tank for 2 s under the long-time schemes: the first fluid row holds
+// rho g (H - y) within 1 %, and the water stays still. "adami": the Adami wall
+// with the Riemann front at eta = 1000, Molteni-Colagrossi diffusion without
+// its hydrostatic part, Lennard-Jones and shifting (the long-term scenes'
+// scheme before the Riemann wall); "riemann": the Riemann wall, the Riemann
+// front at eta = 3, the continuity equation's Riemann dissipation, Wendland
+// C2 at h = 2 d0, shifting, no Lennard-Jones.
+class StillTank : public ::testing::TestWithParam<scene::Boundary> {};
+
+TEST_P(StillTank, FirstRowHoldsTheHeadForTwoSeconds) {
+  const double H = 0.3, Wd = 0.3, d0 = 0.01, g = 9.81, rho0 = 1000.;
+  scene::Scene c;
+  c.sph.d0 = d0;
+  c.fluid.c0 = 20. * std::sqrt(g * H);
+  c.fluid.g = g;
+  c.geometry.h0 = H;
+  c.geometry.v0 = 0.;
+  c.physics.gravity = c.physics.viscosity = c.physics.shifting = true;
+  c.sph.diffusion_hydrostatic = true;
+  c.sph.front = scene::Front::riemann;
+  c.sph.boundary = GetParam();
+  if (GetParam() == scene::Boundary::riemann) {
+    c.sph.kernel = scene::SmoothingKernel::wendland;
+    c.sph.h_over_d0 = 2.;
+    c.sph.riemann_eta = 3.;
+    c.sph.riemann_continuity = true;
+  } else {
+    c.physics.density_diffusion = c.physics.lennard_jones = true;
+    c.sph.lj_D = 5. * g * H;
+    c.sph.riemann_eta = 1000.;
+  }
+  const Tait eos(rho0, c.fluid.c0, c.fluid.gamma);
+  auto hydro = [&](double y) { return y < H ? rho0 * g * (H - y) : 0.; };
+  const double t = c.boundary_layers() * d0;
+  Particles P;
+  add_fluid_block(P, 0., Wd, 0., H, d0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::bed, 0., Wd, -t, 0., d0, rho0, 0., 1., eos, hydro);
+  add_boundary_block(P, Kind::wall, -t, 0., -t, 0., d0, rho0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, Wd, Wd + t, -t, 0., d0, rho0, 0., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, -t, 0., 0., 1.5 * H, d0, rho0, 1., 0., eos, hydro);
+  add_boundary_block(P, Kind::wall, Wd, Wd + t, 0., 1.5 * H, d0, rho0, -1., 0., eos, hydro);
+  Solver S(c, P);
+  // The first row (y < d0) across the middle half, averaged over each 0.25 s
+  // window: the column rings at its acoustic period 4 H / c0 (0.06 s).
+  // The start from the exact hydrostatic state rather than the discrete one
+  // sets the water moving a little at first; still means that this motion
+  // does not grow: the largest speed over the second second is what counts.
+  const double row = rho0 * g * (H - 0.5 * d0);
+  double vmax = 0.;
+  for (int w = 0; w < 8; ++w) {
+    double sum = 0.;
+    int n = 0;
+    for (int k = 1; k <= 50; ++k) {
+      const double ts = 0.25 * w + 0.005 * k;
+      while (S.time() < ts - 1e-12) S.step(ts);
+      const auto& Q = S.particles();
+      for (std::size_t i = 0; i < Q.size(); ++i) {
+        if (Q.kind[i] != Kind::fluid) continue;
+        if (w >= 4) vmax = std::max(vmax, std::hypot(Q.u[i], Q.v[i]));
+        if (Q.x[i] < 0.25 * Wd || Q.x[i] > 0.75 * Wd || Q.y[i] >= d0) continue;
+        sum += Q.p[i];
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 300);
+    std::printf("%s: %.2f-%.2f s: first row %.4f of rho g (H - d0/2)\n", name_of(GetParam()), 0.25 * w,
+                0.25 * (w + 1), sum / n / row);
+    EXPECT_NEAR(sum / n / row, 1., 0.01) << "window " << w;
+  }
+  // Still: the largest particle speed over 1-2 s stays below 1 % of the
+  // column's collapse speed sqrt(g H) (1.7 m/s).
+  std::printf("%s: largest particle speed over 1-2 s %.4f m/s\n", name_of(GetParam()), vmax);
+  EXPECT_LT(vmax, 0.01 * std::sqrt(g * H));
+  const auto& Q = S.particles();
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    if (Q.kind[i] != Kind::fluid) continue;
+    EXPECT_GT(Q.y[i], 0.) << "through the bed";
+    EXPECT_LT(Q.y[i], 1.05 * H) << "jumped";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Walls, StillTank, ::testing::Values(scene::Boundary::adami, scene::Boundary::riemann),
+                         [](const auto& p) { return std::string(name_of(p.param)); });
+
+// ---------------------------------------------------------------------------
 // 1D water hammer, no free surface (periodic in y): the wall pressure holds
 // rho0 c0 v0 until the relief from the free back end returns at 2 L / c0.
 class WaterHammer : public ::testing::TestWithParam<scene::Boundary> {};

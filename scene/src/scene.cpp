@@ -20,6 +20,7 @@ const char* to_string(Boundary b) noexcept {
   switch (b) {
     case Boundary::paper: return "paper";
     case Boundary::adami: return "adami";
+    case Boundary::riemann: return "riemann";
   }
   return "?";
 }
@@ -68,6 +69,15 @@ const char* to_string(Escape e) noexcept {
   switch (e) {
     case Escape::stop: return "stop";
     case Escape::remove: return "remove";
+  }
+  return "?";
+}
+
+const char* to_string(ExperimentName e) noexcept {
+  switch (e) {
+    case ExperimentName::none: return "none";
+    case ExperimentName::martin_moyce: return "martin-moyce";
+    case ExperimentName::lobovsky: return "lobovsky";
   }
   return "?";
 }
@@ -308,9 +318,9 @@ void validate(const Scene& s) {
     throw SceneError(w("foam", "correctors") + " = " + std::to_string(s.foam.correctors) +
                      ": out of range, allowed 0 (the case's own) to 10");
   }
-  if (s.physics.inflow && s.sph.boundary != Boundary::adami) {
-    throw SceneError(w("physics", "inflow") + " = true: needs [sph] boundary = \"adami\" (the buffer "
-                     "is fed by the Adami bed; the paper's boundary has no inflow)");
+  if (s.physics.inflow && s.sph.boundary == Boundary::paper) {
+    throw SceneError(w("physics", "inflow") + " = true: needs [sph] boundary = \"adami\" or \"riemann\" "
+                     "(the paper's boundary has no inflow)");
   }
   if (s.physics.compressible && !(s.geometry.v0 > 0.)) {
     throw SceneError(w("geometry", "v0") + " = " + fmt(s.geometry.v0) + ": a compressible scene is the acoustic "
@@ -323,6 +333,10 @@ void validate(const Scene& s) {
   if (!s.physics.compressible && s.physics.pressure_floor) {
     throw SceneError(w("physics", "pressure_floor") +
                      " = true with compressible = false: an incompressible flow has no cavitation floor");
+  }
+  if (s.experiment.name != ExperimentName::none && !s.geometry.tank()) {
+    throw SceneError(w("experiment", "name") + " = \"" + to_string(s.experiment.name) +
+                     "\": the experiments are dam breaks in a tank, which needs [geometry] back = \"wall\"");
   }
 }
 
@@ -342,8 +356,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
   s.source = source;
   s.text = text;
 
-  static const std::set<std::string> tables = {"geometry", "fluid",  "physics", "sph",
-                                               "run",      "probes", "checks",  "foam"};
+  static const std::set<std::string> tables = {"geometry", "fluid",  "physics", "sph",       "run",
+                                               "probes",   "checks", "foam",    "experiment"};
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (key == "title") {
@@ -354,7 +368,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     if (!tables.count(key)) {
       throw SceneError(source + ": [" + key +
                        "]: unknown table (allowed: title, geometry, fluid, physics, sph, run, "
-                       "probes, checks, foam)");
+                       "probes, checks, foam, experiment)");
     }
     if (!v.is_table()) throw SceneError(source + ": " + key + ": must be a table");
   }
@@ -410,7 +424,8 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.get("lj_p2", s.sph.lj_p2);
     r.get("riemann_eta", s.sph.riemann_eta);
     r.get("threads", s.sph.threads);
-    r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami});
+    r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami, Boundary::riemann});
+    r.get("riemann_continuity", s.sph.riemann_continuity);
     r.choice("front", s.sph.front, {Front::none, Front::riemann});
     r.choice("kernel", s.sph.kernel, {SmoothingKernel::cubic_spline, SmoothingKernel::wendland});
     if (r.choice("shifting_scope", s.sph.shifting_scope, {ShiftingScope::tension, ShiftingScope::all}) &&
@@ -457,6 +472,12 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     if (r.get("courant", s.foam.courant) && s.physics.compressible)
       r.fail("courant", "is interFoam's adaptive step; compressibleInterFoam runs at [foam] dt "
                         "(set [physics] compressible = false for an adaptive step)");
+    r.reject_unknown();
+  }
+  if (const toml::table* t = table("experiment")) {  // a dam break held to measurements
+    TableReader r(t, source, "experiment");
+    if (!r.choice("name", s.experiment.name, {ExperimentName::martin_moyce, ExperimentName::lobovsky}))
+      r.fail("name", "missing (required key: \"martin-moyce\" or \"lobovsky\")");
     r.reject_unknown();
   }
   validate(s);

@@ -23,7 +23,16 @@ namespace {
 int threads_of(const scene::Scene& s) { return s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads(); }
 
 // The [physics] terms a pass includes, one bit each.
-enum TermBit : int { kViscosity = 1, kDiffusion = 2, kLennardJones = 4, kRiemann = 8, kShiftSums = 16 };
+enum TermBit : int {
+  kViscosity = 1,
+  kDiffusion = 2,
+  kLennardJones = 4,
+  kRiemann = 8,
+  kShiftSums = 16,
+  kRiemannContinuity = 32,
+  kMirrorWall = 64,  // not a term: the Riemann wall's state per pair ([sph] boundary = "riemann")
+};
+constexpr std::size_t kPasses = 128;
 
 /// The term when the scene asks for it, else `Off`.
 template <bool On, class T>
@@ -50,6 +59,8 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   diffusion_ = {s.sph.xi * h * c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.g / (c0 * c0) : 0.};
   viscosity_ = {19.6 * s.fluid.nu, 0.01 * h * h};
   riemann_ = {c0, s.sph.riemann_eta / c0};
+  riemann_continuity_ = {1. / c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.rho0 * s.fluid.g : 0.};
+  mirror_wall_ = {nullptr, nullptr, g_, 1. / (c0 * c0), p_floor_};
   lennard_jones_ = {s.sph.lj_D, s.sph.d0, s.sph.lj_p1, s.sph.lj_p2};
   // The flow's speed scale: v0, or for water let go at rest (a dam break) the
   // collapsing column's front speed 2 sqrt(g h0).
@@ -58,10 +69,12 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
   shifting_.max_step = 0.05 * h;
 
-  static constexpr auto table = pass_table(std::make_index_sequence<32>{});
+  static constexpr auto table = pass_table(std::make_index_sequence<kPasses>{});
   const int mask = (s.physics.viscosity ? kViscosity : 0) | (s.physics.density_diffusion ? kDiffusion : 0) |
                    (s.physics.lennard_jones ? kLennardJones : 0) |
-                   (s.sph.front == scene::Front::riemann ? kRiemann : 0);
+                   (s.sph.front == scene::Front::riemann ? kRiemann : 0) |
+                   (s.sph.riemann_continuity ? kRiemannContinuity : 0) |
+                   (s.sph.boundary == scene::Boundary::riemann ? kMirrorWall : 0);
   pass_ = table[static_cast<std::size_t>(mask)];
   pass_shift_ = table[static_cast<std::size_t>(mask | (s.physics.shifting ? kShiftSums : 0))];
 
@@ -101,7 +114,7 @@ void Solver::rebuild() {
   for (std::size_t i = 0; i < P_.size(); ++i) fluid_[i] = P_.kind[i] == Kind::fluid ? 1 : 0;
   pairs_list_.build(cells_, P_.x, P_.y, W_.support(), skin, threads_,
                     boundary_evolves_ ? nullptr : fluid_.data());
-  if (scene_.sph.boundary == scene::Boundary::adami) wall_.build(P_, cells_, W_.support() + skin);
+  if (!boundary_evolves_) wall_.build(P_, cells_, W_.support() + skin);
   last_rebuild_ = steps_;
 }
 
@@ -126,7 +139,7 @@ bool Solver::stale_after(Real dt) const {
 
 void Solver::refresh_state() {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-  const bool adami = scene_.sph.boundary == scene::Boundary::adami;
+  const bool adami = !boundary_evolves_;  // Adami's wall state (also kept with the Riemann wall, for the probes)
   auto side = [this](std::ptrdiff_t i) {
     const Real r = P_.rho[i], inv = 1. / r;
     sides_[i] = {P_.u[i], P_.v[i], P_.log_rho[i], r, inv, P_.mass[i], P_.mass[i] * inv, P_.p[i] * inv * inv};
@@ -153,9 +166,17 @@ std::uint64_t Solver::pair_pass(Rates& out) {
   using Shift = std::conditional_t<(Mask & kShiftSums) != 0, ParticleShifting::Sums, NoShiftSums>;
   Shift shift{};
   if constexpr ((Mask & kShiftSums) != 0) shift = {&shifting_, &W_, shift_sums_.data()};
-  const RatesVisitor v(sides_.data(), P_.kind.data(), W_, out, r2min_.data(), shift, Continuity{},
+  using Wall = std::conditional_t<(Mask & kMirrorWall) != 0, MirrorWall, SharedWall>;
+  Wall wall{};
+  if constexpr ((Mask & kMirrorWall) != 0) {
+    wall = mirror_wall_;
+    wall.nx = P_.nx.data();
+    wall.ny = P_.ny.data();
+  }
+  const RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, out, r2min_.data(), shift, Continuity{},
                        PressureGradient{},
                        term_if<(Mask & kDiffusion) != 0>(diffusion_),
+                       term_if<(Mask & kRiemannContinuity) != 0>(riemann_continuity_),
                        term_if<(Mask & kViscosity) != 0>(viscosity_),
                        term_if<(Mask & kRiemann) != 0>(riemann_),
                        term_if<(Mask & kLennardJones) != 0>(lennard_jones_));

@@ -22,6 +22,9 @@ class SceneError : public std::runtime_error {
 enum class Boundary {
   paper,  ///< fixed particles whose density follows the continuity equation (the paper's)
   adami,  ///< Adami, Hu & Adams (2012): wall pressure extrapolated from the fluid, free-slip
+  /// Zhang, Hu & Adams (2017): each fluid neighbour sees the wall with its own
+  /// pressure plus the head and its normal velocity mirrored (free slip)
+  riemann,
 };
 
 /// Front-capturing option of the SPH momentum equation.
@@ -134,6 +137,10 @@ struct Sph {
   Front front = Front::none;
   ShiftingScope shifting_scope = ShiftingScope::tension;  ///< with [physics] shifting
   double riemann_eta = 3.;  ///< limiter of the Riemann dissipation, beta = min(eta dU / c, 1)
+  /// The continuity equation's Riemann dissipation (Zhang, Hu & Adams 2017),
+  /// unlimited: a diffusion of the pressure jump of each pair (its hydrostatic
+  /// part removed with diffusion_hydrostatic).
+  bool riemann_continuity = false;
   int threads = 0;          ///< OpenMP threads, 0 = the runtime's default
 };
 
@@ -202,6 +209,21 @@ struct Foam {
   }
 };
 
+/// The measurements a dam break is compared with ([experiment] name; the
+/// files are in the repository's data/).
+enum class ExperimentName {
+  none,          ///< no [experiment] table: compared with no experiment
+  martin_moyce,  ///< Martin & Moyce (1952), n^2 = 2: the surge front and the residual column height
+  lobovsky,      ///< Lobovsky et al. (2014), H = 0.3 m: the pressure on the far wall at four heights
+};
+
+[[nodiscard]] const char* to_string(ExperimentName e) noexcept;
+
+/// [experiment]: which experiment a tank ([geometry] back = "wall") is held to.
+struct Experiment {
+  ExperimentName name = ExperimentName::none;
+};
+
 /// \brief A validated scene. Built only through `load` or `parse`.
 struct Scene {
   std::string name;         ///< file stem, e.g. "impact-c1400"
@@ -217,6 +239,7 @@ struct Scene {
   Probes probes;
   Checks checks;
   Foam foam;
+  Experiment experiment;
 
   // Derived values.
   [[nodiscard]] double h() const noexcept { return sph.h_over_d0 * sph.d0; }

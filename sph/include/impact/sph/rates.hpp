@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "impact/sph/kernel.hpp"
@@ -35,6 +36,52 @@ struct NoShiftSums {
   void end(std::int32_t, const Acc&) const noexcept {}
 };
 
+/// \brief The wall as its particles' own state shows it (the paper's
+///        boundary, and Adami's, whose state the solver sets before each pass).
+struct SharedWall {
+  static constexpr bool mirrors = false;
+};
+
+/// \brief The Riemann wall (Zhang, Hu & Adams 2017; as SPHinXsys applies it):
+///        each fluid neighbour f sees the wall particle w with a state of its
+///        own, mirrored from f's: the pressure p_w = p_f + rho_f g (y_f - y_w)
+///        (f's pressure plus the hydrostatic head between them, at or above
+///        the cavitation floor), the density from it by the linearised EOS,
+///        and f's velocity with its normal part reversed (free slip; at a
+///        corner, which has no normal, the whole velocity). No average over
+///        the fluid rows: each row meets the wall with its own pressure, so
+///        rows cannot decouple through the wall.
+struct MirrorWall {
+  static constexpr bool mirrors = true;
+  const Real* nx;  ///< wall normals, indexed like the particles
+  const Real* ny;
+  Real g;          ///< gravity along -y [m/s2] (0 without gravity)
+  Real inv_c02;    ///< 1 / c0^2 [s2/m2]
+  Real p_floor;    ///< [physics] pressure_floor (gauge), or -inf
+
+  /// The wall particle `w` (index `iw`) as fluid side `f` sees it; `dy` = y_f - y_w.
+  [[nodiscard]] PairSide seen_by(const PairSide& f, const PairSide& w, std::int32_t iw, Real dy) const noexcept {
+    PairSide s = w;
+    const Real nxw = nx[iw], nyw = ny[iw];
+    if (nxw != 0. || nyw != 0.) {
+      const Real un = f.u * nxw + f.v * nyw;
+      s.u = f.u - 2. * un * nxw;
+      s.v = f.v - 2. * un * nyw;
+    } else {
+      s.u = -f.u;
+      s.v = -f.v;
+    }
+    const Real pf = f.p();
+    const Real p = std::max(pf + f.rho * g * dy, p_floor);
+    s.rho = f.rho + (p - pf) * inv_c02;
+    s.inv_rho = 1. / s.rho;
+    s.log_rho = f.log_rho + (s.rho - f.rho) * f.inv_rho;
+    s.vol = w.mass * s.inv_rho;
+    s.prr = p * s.inv_rho * s.inv_rho;
+    return s;
+  }
+};
+
 /// \brief The visitor of a pair loop (`CellList::for_each_pair`,
 ///        `PairList::for_each_pair`) that sums the terms `Terms...` of every
 ///        pair into `Rates` (zeroed beforehand), and with `Shift` =
@@ -43,14 +90,21 @@ struct NoShiftSums {
 /// Pairs of two boundary particles (which the solver's pair list leaves out
 /// when boundary densities do not evolve) add to the boundary's density rate
 /// only; coincident particles (r = 0) have no direction and are skipped.
-template <class Shift, class... Terms>
+template <class Wall, class Shift, class... Terms>
 class RatesVisitor {
  public:
   /// `r2min[i]` receives the squared distance from particle i to the nearest
-  /// particle among the pairs visited from i (for the checks).
-  RatesVisitor(const PairSide* sides, const Kind* kind, const Kernel& W, Rates& out,
+  /// particle among the pairs visited from i (for the checks); `wall` says
+  /// how a fluid particle sees a boundary particle.
+  RatesVisitor(const Wall& wall, const PairSide* sides, const Kind* kind, const Kernel& W, Rates& out,
                Real* r2min, const Shift& shift, const Terms&... terms)
-      : sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), shift_(shift), terms_(terms...) {}
+      : wall_(wall), sides_(sides), kind_(kind), W_(W), out_(out.data()), r2min_(r2min), shift_(shift),
+        terms_(terms...) {}
+  /// The same with the wall's own state (`SharedWall`).
+  RatesVisitor(const PairSide* sides, const Kind* kind, const Kernel& W, Rates& out, Real* r2min,
+               const Shift& shift, const Terms&... terms)
+    requires std::is_same_v<Wall, SharedWall>
+      : RatesVisitor(SharedWall{}, sides, kind, W, out, r2min, shift, terms...) {}
 
   struct Acc {
     PairSide a;
@@ -58,42 +112,30 @@ class RatesVisitor {
     Rate sum;
     Real r2min;
     typename Shift::Acc shift;
+    std::int32_t i;
   };
 
   [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
-    return {sides_[i], is_water(kind_[i]), {}, std::numeric_limits<Real>::infinity(), {}};
+    return {sides_[i], is_water(kind_[i]), {}, std::numeric_limits<Real>::infinity(), {}, i};
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
     if (r2 == 0.) return;
     const bool b_fluid = is_water(kind_[j]);
-    const PairSide& b = sides_[j];
-    PairGeom g;
-    g.rx = rx;
-    g.ry = ry;
-    g.r2 = r2;
-    g.r = std::sqrt(r2);
-    g.inv_r = 1. / g.r;
-    g.F = W_.F(g.r, g.inv_r);
-    g.vdotr = (acc.a.u - b.u) * rx + (acc.a.v - b.v) * ry;
-    g.a_fluid = acc.fluid;
-    g.b_fluid = b_fluid;
-    PairSum s;
-    std::apply([&](const auto&... t) { (t(acc.a, b, g, s), ...); }, terms_);
-    const Real ca = b.mass * s.q * g.F + s.f_a;
-    const Real cb = acc.a.mass * s.q * g.F + s.f_b;
-    const Real z = time_step_rate(g);
-    acc.sum.dlr += s.dlr_a;
-    acc.sum.ax += ca * rx;
-    acc.sum.ay += ca * ry;
-    acc.sum.zeta = std::max(acc.sum.zeta, z);
-    acc.r2min = std::min(acc.r2min, r2);
-    Rate& o = out_[j];
-    o.dlr += s.dlr_b;
-    o.ax -= cb * rx;
-    o.ay -= cb * ry;
-    o.zeta = std::max(o.zeta, z);
-    shift_.pair(acc.shift, j, acc.a, b, rx, ry, r2, g.r, g.F);
+    if constexpr (Wall::mirrors) {
+      if (acc.fluid != b_fluid) {
+        // one side is the wall: it takes the state the water side sees (r = x_a - x_b)
+        if (acc.fluid) {
+          const PairSide bw = wall_.seen_by(acc.a, sides_[j], j, ry);
+          visit(acc, acc.a, bw, b_fluid, j, rx, ry, r2);
+        } else {
+          const PairSide aw = wall_.seen_by(sides_[j], acc.a, acc.i, -ry);
+          visit(acc, aw, sides_[j], b_fluid, j, rx, ry, r2);
+        }
+        return;
+      }
+    }
+    visit(acc, acc.a, sides_[j], b_fluid, j, rx, ry, r2);
   }
 
   void end(std::int32_t i, const Acc& acc) const noexcept {
@@ -107,6 +149,37 @@ class RatesVisitor {
   }
 
  private:
+  void visit(Acc& acc, const PairSide& a, const PairSide& b, bool b_fluid, std::int32_t j, Real rx, Real ry,
+             Real r2) const noexcept {
+    PairGeom g;
+    g.rx = rx;
+    g.ry = ry;
+    g.r2 = r2;
+    g.r = std::sqrt(r2);
+    g.inv_r = 1. / g.r;
+    g.F = W_.F(g.r, g.inv_r);
+    g.vdotr = (a.u - b.u) * rx + (a.v - b.v) * ry;
+    g.a_fluid = acc.fluid;
+    g.b_fluid = b_fluid;
+    PairSum s;
+    std::apply([&](const auto&... t) { (t(a, b, g, s), ...); }, terms_);
+    const Real ca = b.mass * s.q * g.F + s.f_a;
+    const Real cb = a.mass * s.q * g.F + s.f_b;
+    const Real z = time_step_rate(g);
+    acc.sum.dlr += s.dlr_a;
+    acc.sum.ax += ca * rx;
+    acc.sum.ay += ca * ry;
+    acc.sum.zeta = std::max(acc.sum.zeta, z);
+    acc.r2min = std::min(acc.r2min, r2);
+    Rate& o = out_[j];
+    o.dlr += s.dlr_b;
+    o.ax -= cb * rx;
+    o.ay -= cb * ry;
+    o.zeta = std::max(o.zeta, z);
+    shift_.pair(acc.shift, j, acc.a, sides_[j], rx, ry, r2, g.r, g.F);
+  }
+
+  Wall wall_;
   const PairSide* sides_;
   const Kind* kind_;
   const Kernel& W_;
@@ -115,5 +188,12 @@ class RatesVisitor {
   Shift shift_;
   std::tuple<Terms...> terms_;
 };
+
+template <class Shift, class... Terms>
+RatesVisitor(const PairSide*, const Kind*, const Kernel&, Rates&, Real*, const Shift&, const Terms&...)
+    -> RatesVisitor<SharedWall, Shift, Terms...>;
+template <class Wall, class Shift, class... Terms>
+RatesVisitor(const Wall&, const PairSide*, const Kind*, const Kernel&, Rates&, Real*, const Shift&,
+             const Terms&...) -> RatesVisitor<Wall, Shift, Terms...>;
 
 }  // namespace impact::sph

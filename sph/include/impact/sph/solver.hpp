@@ -148,6 +148,8 @@ class Solver {
   DensityDiffusion diffusion_{};
   Viscosity viscosity_{};
   RiemannDissipation riemann_{};
+  RiemannContinuity riemann_continuity_{};
+  MirrorWall mirror_wall_{};
   LennardJones lennard_jones_{};
   ParticleShifting shifting_{};
   Real p_floor_;  // [physics] pressure_floor (gauge), -inf without it

@@ -26,6 +26,9 @@ struct alignas(64) PairSide {
   Real mass;      ///< [kg/m]
   Real vol;       ///< m / rho [m2]
   Real prr;       ///< p / rho^2
+
+  /// The gauge pressure p = prr rho^2 [Pa].
+  [[nodiscard]] Real p() const noexcept { return prr * rho * rho; }
 };
 
 /// \brief The geometry of the pair: r_ab = x_a - x_b, grad_a W_ab = r_ab F.
@@ -122,6 +125,27 @@ struct RiemannDissipation {
     const Real dU = std::max(-g.vdotr * g.inv_r, 0.);
     const Real beta = std::min(eta_c0 * dU, 1.);
     s.q -= 0.5 * beta * c0 * dU * (a.inv_rho + b.inv_rho);
+  }
+};
+
+/// \brief The continuity equation's part of the Riemann solver of Zhang, Hu &
+///        Adams (2017, JCP 340), eq. (14)-(16), unlimited: the acoustic
+///        solution's velocity v* carries the pressure jump
+///        (p_a - p_b) / (2 rho_ab c0) along e_ab, which adds to eq. (2a)
+///          d(log rho_a)/dt += sum_b V_b (p_a - p_b) |r_ab| F / (rho_ab c0),
+///        rho_ab = (rho_a + rho_b) / 2: a diffusion of pressure that damps the
+///        odd-even modes the symmetric pressure gradient cannot see. With
+///        `rho0_g` the hydrostatic jump -rho0 g (y_a - y_b) is taken off first,
+///        so that a still tank stays still.
+struct RiemannContinuity {
+  Real inv_c0;  ///< 1 / c0 [s/m]
+  Real rho0_g;  ///< rho0 g [Pa/m] with the hydrostatic correction, else 0
+
+  void operator()(const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) const noexcept {
+    const Real dp = (a.p() - b.p()) + rho0_g * g.ry;  // antisymmetric in a, b
+    const Real w = 2. * dp * g.r * g.F * inv_c0 / (a.rho + b.rho);
+    s.dlr_a += b.vol * w;
+    s.dlr_b -= a.vol * w;
   }
 };
 
