@@ -26,9 +26,19 @@ const std::vector<TermPower>& Solver::term_power() {
   // state, as the solver's own pass sees them), then its power on the fluid.
   auto power_of = [&](const auto& term) {
     term_rates_.assign(n, Rate{});
-    const RatesVisitor v(sides_.data(), P_.kind.data(), W_, term_rates_, term_r2min_.data(), NoShiftSums{},
-                         term);
-    pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
+    auto pass = [&](const auto& wall) {
+      const RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, term_rates_, term_r2min_.data(),
+                           NoShiftSums{}, term);
+      pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
+    };
+    if (scene_.sph.boundary == scene::Boundary::riemann) {  // the wall's state per pair, as the solver's pass
+      MirrorWall wall = mirror_wall_;
+      wall.nx = P_.nx.data();
+      wall.ny = P_.ny.data();
+      pass(wall);
+    } else {
+      pass(SharedWall{});
+    }
     Real w = 0.;
 #pragma omp parallel for schedule(static) reduction(+ : w) num_threads(threads_)
     for (std::ptrdiff_t i = 0; i < ni; ++i) {
@@ -49,6 +59,7 @@ const std::vector<TermPower>& Solver::term_power() {
   add("continuity", true, Continuity{});
   add("pressure", true, PressureGradient{});
   add("density diffusion", scene_.physics.density_diffusion, diffusion_);
+  add("Riemann continuity", scene_.sph.riemann_continuity, riemann_continuity_);
   add("viscosity", scene_.physics.viscosity, viscosity_);
   add("Riemann dissipation", scene_.sph.front == scene::Front::riemann, riemann_);
   add("Lennard-Jones", scene_.physics.lennard_jones, lennard_jones_);
