@@ -12,7 +12,9 @@ if(IMPACT_BUILD_BENCH)
   target_link_libraries(bench_sph PRIVATE impact::sph benchmark::benchmark impact::fast)
   target_compile_definitions(bench_sph PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  # The scheme's energy loss on a standing wave (run by hand: build/bench/standing_wave [periods]).
+  # The scheme's energy loss on a standing wave, with its energy budget per
+  # term (run by hand: build/bench/standing_wave --help).
   add_executable(standing_wave standing_wave.cpp)
-  target_link_libraries(standing_wave PRIVATE impact::sph impact::fast)
+  target_link_libraries(standing_wave PRIVATE impact::sph CLI11::CLI11 impact::fast impact::warnings)
+  target_compile_definitions(standing_wave PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
