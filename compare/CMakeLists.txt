@@ -1,5 +1,6 @@
 add_library(impact_compare src/reference.cpp src/record.cpp src/paper.cpp src/tables.cpp
-  src/figures.cpp src/long_term.cpp src/check.cpp src/summary.cpp src/foam_reader.cpp src/solvers.cpp)
+  src/figures.cpp src/long_term.cpp src/check.cpp src/summary.cpp src/foam_reader.cpp src/solvers.cpp
+  src/experiment.cpp)
 add_library(impact::compare ALIAS impact_compare)
 target_include_directories(impact_compare PUBLIC include)
 target_compile_features(impact_compare PUBLIC cxx_std_20)

@@ -221,3 +221,20 @@ TEST(Scene, ChecksTableIsValidated) {
   EXPECT_NE(error_of(kMinimal + "[checks]\ncourant_max = 0\n").find("[checks] courant_max = 0: out of range"),
             std::string::npos);
 }
+
+TEST(Scene, ExperimentOfADamBreak) {
+  using impact::scene::ExperimentName;
+  // Absent: none; in the shipped dam breaks, the experiment each names.
+  EXPECT_EQ(impact::scene::parse(kMinimal, "ok.toml").experiment.name, ExperimentName::none);
+  const std::string dir = std::string(IMPACT_SOURCE_DIR) + "/scenes/";
+  const auto mm = impact::scene::load(dir + "dambreak-martin-moyce.toml");
+  EXPECT_EQ(mm.experiment.name, ExperimentName::martin_moyce);
+  EXPECT_TRUE(mm.geometry.tank());
+  EXPECT_NEAR(mm.geometry.h0 / mm.geometry.water_length(), 2., 1e-12);  // n^2 = 2
+  EXPECT_NEAR(mm.geometry.water_length() / mm.sph.d0, 40., 1e-9);
+  EXPECT_NEAR(mm.geometry.water_length() / mm.foam.cell, 40., 1e-9);
+  const auto lo = impact::scene::load(dir + "dambreak-lobovsky.toml");
+  EXPECT_EQ(lo.experiment.name, ExperimentName::lobovsky);
+  EXPECT_EQ(lo.probes.heights, (std::vector<double>{0.003, 0.015, 0.03, 0.08}));
+  EXPECT_STREQ(impact::scene::to_string(ExperimentName::martin_moyce), "martin-moyce");
+}

@@ -118,6 +118,13 @@ std::vector<Bad> table() {
       {"bad escape", p + "\n[checks]\nescape = \"ignore\"\n", "[checks] escape"},
       {"negative Courant limit", p + "\n[checks]\ncourant_max = -1\n", "[checks] courant_max = -1: out of range"},
       {"pressure limit nan", p + "\n[checks]\npressure_max = nan\n", "[checks] pressure_max = nan: out of range"},
+      {"experiment name not a string", p + "\n[experiment]\nname = 2\n", "[experiment] name: must be a string"},
+      {"unknown experiment", p + "\n[experiment]\nname = \"ritter\"\n",
+       "[experiment] name = \"ritter\": allowed \"martin-moyce\" or \"lobovsky\""},
+      {"experiment without its name", p + "\n[experiment]\n", "[experiment] name: missing"},
+      {"unknown experiment key", p + "\n[experiment]\nname = \"lobovsky\"\nsensor = 2\n", "[experiment] sensor: unknown key"},
+      {"experiment without a tank", p + "\n[experiment]\nname = \"lobovsky\"\n",
+       "[experiment] name = \"lobovsky\": the experiments are dam breaks in a tank, which needs [geometry] back = \"wall\""},
   };
 }
 

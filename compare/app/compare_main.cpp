@@ -1,7 +1,7 @@
 /// \file compare_main.cpp
 /// \brief The `compare` command:
 ///   compare [report] SCENE [--set table.key=value]... [--sph RUN.h5] [--foam CASE]
-///           [--sph-repro RUN.h5] [--foam-repro CASE] --out DIR [--no-figures]
+///           [--sph-repro RUN.h5] [--foam-repro CASE] [--data DIR] --out DIR [--no-figures]
 ///   compare check --tolerances FILE DIR...
 ///   compare summary SCENE_DIR... --out DIR [--targets FILE.toml]
 ///   compare metrics SCENE [--set table.key=value]... --sph RUN.h5
@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "impact/compare/check.hpp"
+#include "impact/compare/experiment.hpp"
 #include "impact/compare/figures.hpp"
 #include "impact/compare/foam_reader.hpp"
 #include "impact/compare/record.hpp"
@@ -31,7 +32,7 @@ namespace {
 
 /// What the subcommands take from the command line.
 struct Options {
-  std::string scene, sph, foam, sph_repro, foam_repro, out, tolerances, targets;
+  std::string scene, sph, foam, sph_repro, foam_repro, out, tolerances, targets, data;
   std::vector<std::string> sets, dirs;
   bool no_figures = false;
 };
@@ -48,6 +49,12 @@ int report(const Options& o) {
   compare::Inputs in = compare::make_inputs(std::move(s), o.scene, std::move(rs), std::move(rf));
   if (!o.sph_repro.empty()) in.sph_repro = compare::read_sph(o.sph_repro);
   if (!o.foam_repro.empty()) in.foam_repro = compare::read_foam(o.foam_repro);
+  if (const auto e = in.scene.experiment.name; e != scene::ExperimentName::none) {
+    if (o.data.empty())
+      throw compare::ReadError(o.scene + ": [experiment] name = \"" + scene::to_string(e) +
+                               "\": its measurements need --data DIR (the repository's data/)");
+    in.experiment = compare::read_experiment(e, o.data);
+  }
   const compare::Tables t = compare::make_tables(in);
   compare::write_tables(in, t, o.out);
   std::printf("compare: tables of %s written to %s\n", in.scene.name.c_str(), o.out.c_str());
@@ -160,6 +167,8 @@ int main(int argc, char** argv) {
       ->type_name("RUN.h5");
   report_cmd->add_option("--foam-repro", o.foam_repro, "The OpenFOAM run repeated with v0 x 1.01")
       ->type_name("CASE_DIR");
+  report_cmd->add_option("--data", o.data, "The experiments' data (the repository's data/), for a scene with [experiment]")
+      ->type_name("DIR");
   report_cmd->add_option("--out", o.out, "Folder of the tables and figures")->required()->type_name("DIR");
   report_cmd->add_flag("--no-figures", o.no_figures, "Tables only");
   report_cmd->footer("Either --sph or --foam may be left out.");

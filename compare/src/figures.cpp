@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "impact/compare/experiment.hpp"
 #include "impact/compare/reference.hpp"
 
 namespace impact::compare {
@@ -88,6 +89,110 @@ const char* solver_colour(const std::string& solver) {
   return solver == "sph" ? "#1f77b4" : solver == "foam" ? "#d62728" : "#333333";
 }
 
+namespace {
+
+/// A curve as whitespace-separated columns x y [more...], NaN as "NaN".
+std::string curve_data(const std::string& header, const Curve& c, const std::vector<const Curve*>& more = {}) {
+  auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
+  std::ostringstream o;
+  o << "# " << header << "\n";
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    o << v(c.x[i]) << " " << v(c.y[i]);
+    for (const Curve* m : more) o << " " << v(m->y[i]);
+    o << "\n";
+  }
+  return o.str();
+}
+
+/// A dam break against its experiment: Martin & Moyce's front.png (Z against
+/// T, with Koshizuka & Oka's and Ritter's) and residual_height.png, or
+/// Lobovsky's sensors.png (the far-wall pressure at each sensor, sensor 2
+/// with its 2.5-97.5 % band).
+std::vector<fs::path> experiment_figures(const Inputs& in, const fs::path& fig) {
+  const scene::Scene& s = in.scene;
+  const ExperimentData& e = *in.experiment;
+  const fs::path data = fig / "data";
+  const std::string head = "set terminal pngcairo size 1200,800 font 'Sans,11'\n";
+  const std::string title = s.name + ": dam break, column " + g(s.geometry.water_length()) + " m x " + g(s.geometry.h0) + " m";
+  std::vector<fs::path> out;
+  if (e.name == scene::ExperimentName::martin_moyce) {
+    write_file(data / "front_martin_moyce.dat", curve_data("T Z (Martin & Moyce 1952, Table 2)", e.front));
+    write_file(data / "front_koshizuka_oka.dat", curve_data("T Z (Koshizuka & Oka 1996)", e.koshizuka));
+    write_file(data / "residual_martin_moyce.dat", curve_data("tau H (Martin & Moyce 1952, Table 6)", e.residual));
+    for (const Record* r : in.runs()) {
+      Curve c;
+      for (const FrontPoint& p : front_arrivals(s, *r)) {
+        c.x.push_back(p.T);
+        c.y.push_back(p.Z);
+      }
+      write_file(data / ("front_" + r->solver + ".dat"), curve_data("T Z (the front passes the gauge)", c));
+      const std::optional<Curve> h = residual_height(s, *r);
+      write_file(data / ("residual_" + r->solver + ".dat"), curve_data("tau h/H (gauge nearest the back wall)", h ? *h : Curve{}));
+    }
+    std::ostringstream gp;
+    gp << head << "set output 'front.png'\nset title '" << title << ": the surge front'\nset grid\nset key top left\n"
+       << "set datafile missing 'NaN'\nset xlabel 'T = t (g H)^{1/2} / a'\nset ylabel 'Z = x / a'\nset xrange [0:*]\nset yrange [1:"
+       << g(s.geometry.L / s.geometry.water_length()) << "]\n"
+       << "plot 1 + 2 * x w l dt 2 lc rgb '#888888' t 'Ritter (shallow water)', "
+       << "'data/front_martin_moyce.dat' u 1:2 w p pt 5 ps 1.3 lc rgb '#000000' t 'Martin and Moyce (1952)', "
+       << "'data/front_koshizuka_oka.dat' u 1:2 w p pt 6 ps 1.3 lc rgb '#2ca02c' t 'Koshizuka and Oka (1996)'";
+    for (const Record* r : in.runs())
+      gp << ", 'data/front_" << r->solver << ".dat' u 1:2 w lp lw 2 pt 7 ps 0.8 lc rgb '" << solver_colour(r->solver)
+         << "' t '" << short_name(r->solver) << " (depth above " << g(100. * kFrontLevel) << " % of H)'";
+    gp << "\n";
+    write_file(fig / "front.gp", gp.str());
+    run_gnuplot(fig / "front.gp");
+    out.push_back(fig / "front.png");
+    std::ostringstream rh;
+    rh << head << "set output 'residual_height.png'\nset title '" << title
+       << ": the height of the column at the back wall'\nset grid\nset key top right\nset datafile missing 'NaN'\n"
+       << "set xlabel 'tau = t (g / a)^{1/2}'\nset ylabel 'h / H'\nset xrange [0:*]\nset yrange [0:1.1]\nplot "
+       << "'data/residual_martin_moyce.dat' u 1:2 w p pt 5 ps 1.3 lc rgb '#000000' t 'Martin and Moyce (1952)'";
+    for (const Record* r : in.runs())
+      rh << ", 'data/residual_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver) << "' t '"
+         << short_name(r->solver) << "'";
+    rh << "\n";
+    write_file(fig / "residual_height.gp", rh.str());
+    run_gnuplot(fig / "residual_height.gp");
+    out.push_back(fig / "residual_height.png");
+  }
+  if (e.name == scene::ExperimentName::lobovsky) {
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 1400,1000 font 'Sans,11'\nset output 'sensors.png'\n"
+       << "set multiplot layout 2,2 title '" << title << ": pressure on the far wall'\nset grid\nset key top right\n"
+       << "set datafile missing 'NaN'\nset xlabel 't (g / H)^{1/2}'\nset ylabel 'p / (rho g H)'\nset xrange [0:"
+       << g(s.run.end_time * std::sqrt(s.fluid.g / s.geometry.h0)) << "]\nset yrange [-0.2:*]\n";
+    for (const Sensor& sn : e.sensors) {
+      const std::string stem = "sensor" + std::to_string(sn.number);
+      const bool band = sn.low && sn.high;
+      write_file(data / (stem + "_experiment.dat"),
+                 band ? curve_data("t(g/H)^0.5 median 2.5% 97.5%", sn.p, {&*sn.low, &*sn.high})
+                      : curve_data("t(g/H)^0.5 p/(rho g H) (digitised)", sn.p));
+      for (const Record* r : in.runs()) {
+        const std::optional<Curve> c = wall_pressure(s, *r, sn.y);
+        write_file(data / (stem + "_" + r->solver + ".dat"), curve_data("t(g/H)^0.5 p/(rho g H)", c ? *c : Curve{}));
+      }
+      gp << "set title 'sensor " << sn.number << ", y = " << g(1e3 * sn.y) << " mm'\nplot ";
+      if (band)
+        gp << "'data/" << stem << "_experiment.dat' u 1:3:4 w filledcurves fc rgb '#bbbbbb' fs solid 0.6 noborder "
+           << "t 'experiment, 2.5-97.5 %', '' u 1:2 w l lw 1.5 lc rgb '#000000' t 'experiment, median'";
+      else
+        gp << "'data/" << stem << "_experiment.dat' u 1:2 w lp lw 1.5 pt 7 ps 0.5 lc rgb '#000000' t 'experiment (digitised)'";
+      for (const Record* r : in.runs())
+        gp << ", 'data/" << stem << "_" << r->solver << ".dat' u 1:2 w l lw 1.5 lc rgb '" << solver_colour(r->solver)
+           << "' t '" << short_name(r->solver) << "'";
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+    write_file(fig / "sensors.gp", gp.str());
+    run_gnuplot(fig / "sensors.gp");
+    out.push_back(fig / "sensors.png");
+  }
+  return out;
+}
+
+}  // namespace
+
 /// The long term's figures: wall force, run-up and the gauge depth against
 /// time, the SPH energy budget, and the flow (water speed) at each snapshot
 /// time, the solvers side by side.
@@ -116,8 +221,11 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
     write_file(data / ("long_term_" + r->solver + ".dat"), d.str());
   }
   if (!in.runs().empty()) {
+    // The depth panel: the bore theory's h1, or a tank's gauges where it has any.
+    bool depths = !tank;
+    for (const Record* r : in.runs()) depths = depths || !r->gauge_depth.empty();
     std::ostringstream gp;
-    gp << head << "set output 'long_term.png'\nset multiplot layout 3,1 title '" << title << "'\n"
+    gp << head << "set output 'long_term.png'\nset multiplot layout " << (depths ? 3 : 2) << ",1 title '" << title << "'\n"
        << "set grid\nset xrange [0:" << g(s.run.end_time) << "]\nset key top left\nset datafile missing 'NaN'\n"
        << "set ylabel 'wall force [kN/m]'\nplot ";
     if (!tank) gp << g(b.wall_force / 1e3) << " w l dt 2 lc rgb '#000000' t 'rho_0 g h_1^2/2 (bore theory)', ";
@@ -126,20 +234,21 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
       gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:2 w l lw 2 lc rgb '" << solver_colour(r->solver)
          << "' t '" << short_name(r->solver) << "'";
     }
-    gp << "\nset ylabel 'run-up on the wall [m]'\nplot ";
+    gp << "\nset ylabel 'run-up on the wall [m]'\n" << (depths ? "" : "set xlabel 't [s]'\n") << "plot ";
     for (std::size_t k = 0; k < in.runs().size(); ++k) {
       const Record* r = in.runs()[k];
       gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << solver_colour(r->solver)
          << "' t '" << short_name(r->solver) << "'";
     }
-    gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot ";
-    if (!tank) gp << g(b.h1) << " w l dt 2 lc rgb '#000000' t 'h_1 (bore theory)'";
-    bool first = tank;
-    for (const Record* r : in.runs())
-      for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k, first = false)
-        gp << (first ? "" : ", ") << "'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
-           << " lc rgb '" << solver_colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
-    if (first) gp << "NaN notitle";  // no gauges and no theory line
+    if (depths) {
+      gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot ";
+      if (!tank) gp << g(b.h1) << " w l dt 2 lc rgb '#000000' t 'h_1 (bore theory)'";
+      bool first = tank;
+      for (const Record* r : in.runs())
+        for (std::size_t k = 0; k < r->gauge_depth.size() && k < 2; ++k, first = false)
+          gp << (first ? "" : ", ") << "'data/long_term_" << r->solver << ".dat' u 1:" << 4 + k << " w l lw " << (k ? "1 dt 3" : "2")
+             << " lc rgb '" << solver_colour(r->solver) << "' t '" << short_name(r->solver) << ", x = " << g(r->gauge_x[k]) << " m'";
+    }
     gp << "\nunset multiplot\n";
     write_file(fig / "long_term.gp", gp.str());
     run_gnuplot(fig / "long_term.gp");
@@ -207,6 +316,8 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
     run_gnuplot(script);
     out.push_back(fig / png);
   }
+  if (in.experiment)
+    for (const fs::path& p : experiment_figures(in, fig)) out.push_back(p);
   return out;
 }
 

@@ -36,14 +36,6 @@ std::vector<double> smoothed(const std::vector<double>& t, const std::vector<dou
   return out;
 }
 
-/// The first time f reaches `level` (linear between samples); NaN if never.
-double first_crossing(const std::vector<double>& t, const std::vector<double>& f, double level) {
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (f[i - 1] < level && f[i] >= level)
-      return t[i - 1] + (t[i] - t[i - 1]) * (level - f[i - 1]) / (f[i] - f[i - 1]);
-  return kNaN;
-}
-
 /// Least-squares slope of f over a <= t <= b; nullopt with fewer than 3 samples there.
 std::optional<double> rise_speed(const std::vector<double>& t, const std::vector<double>& f, double a, double b) {
   double n = 0., st = 0., sf = 0., stt = 0., stf = 0.;

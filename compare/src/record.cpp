@@ -1,6 +1,7 @@
 /// \file record.cpp
 #include "impact/compare/record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -109,6 +110,28 @@ double at(const std::vector<double>& t, const std::vector<double>& f, double ts)
   if (i + 1 == t.size()) return f[i];
   const double w = (ts - t[i]) / (t[i + 1] - t[i]);
   return (1. - w) * f[i] + w * f[i + 1];
+}
+
+double first_crossing(const std::vector<double>& t, const std::vector<double>& f, double level) {
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (f[i - 1] < level && f[i] >= level)
+      return t[i - 1] + (t[i] - t[i - 1]) * (level - f[i - 1]) / (f[i] - f[i - 1]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double time_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (t.size() < 2 || !(t1 > t0) || t.front() > t0 || t.back() < t1) return nan;
+  double sum = 0.;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double a = std::max(t[i - 1], t0), b = std::min(t[i], t1);
+    if (!(b > a)) continue;  // outside the window, or a vertical step of a digitised curve
+    if (!std::isfinite(f[i - 1]) || !std::isfinite(f[i])) return nan;
+    const double slope = (f[i] - f[i - 1]) / (t[i] - t[i - 1]);
+    const double fa = f[i - 1] + slope * (a - t[i - 1]), fb = f[i - 1] + slope * (b - t[i - 1]);
+    sum += 0.5 * (fa + fb) * (b - a);
+  }
+  return sum / (t1 - t0);
 }
 
 /// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "impact/compare/check.hpp"
+#include "impact/compare/experiment.hpp"
 #include "impact/compare/record.hpp"
 #include "impact/compare/tables.hpp"
 
@@ -34,6 +36,7 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
     std::string name;
     fs::path dir;
     Csv vs, wa, st, lt, runs;
+    std::optional<std::vector<DamBreakRow>> dam_break;  ///< a dam break against experiment
   };
   std::vector<Scene> scenes;
   for (const fs::path& d : dirs) {
@@ -41,7 +44,8 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
     const bool acoustic = !fs::exists(d / "long_term.csv");
     auto table = [&](const char* name, bool here) { return here ? read_csv(d / name) : Csv{}; };
     Scene s{d.filename().string(), d, table("very_short.csv", acoustic), table("wall_agreement.csv", acoustic),
-            table("short_term.csv", acoustic), table("long_term.csv", !acoustic), read_csv(d / "runs.csv")};
+            table("short_term.csv", acoustic), table("long_term.csv", !acoustic), read_csv(d / "runs.csv"), {}};
+    if (fs::exists(d / "dam_break.csv")) s.dam_break = read_dam_break_csv(d / "dam_break.csv");
     scenes.push_back(std::move(s));
   }
   std::ostringstream md, vs_all, wa_all;
@@ -208,6 +212,24 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
                             "(energy.csv)."
                           : "No long-term scene was run.")
      << "\n";
+
+  // Dam breaks against experiment.
+  bool experiment = false;
+  for (const auto& s : scenes) experiment = experiment || s.dam_break;
+  if (experiment) {
+    md << "\n## Against experiment\n\n"
+       << "Dam breaks in a tank against measurements (data/, SPEC 9): each solver's figure, the experiment's, the "
+          "relative error and the status (ok within the stated tolerance or band, off outside it, reported where "
+          "the experiment sets none); how each is measured is in the scene's tables.md.\n\n";
+    for (const auto& s : scenes) {
+      if (!s.dam_break) continue;
+      md << "### " << s.name << "\n\n" << dam_break_markdown(*s.dam_break) << "\n";
+      for (const char* fig : {"front.png", "residual_height.png", "sensors.png"})
+        if (fs::exists(s.dir / "figures" / fig))
+          md << "![" << s.name << " " << fig << "](" << rel_path(s.dir / "figures" / fig, out) << ")\n\n";
+      md << "Tables: [" << s.name << "/tables.md](" << rel_path(s.dir / "tables.md", out) << ")\n\n";
+    }
+  }
 
   fs::create_directories(out);
   write_file(out / "very_short.csv", vs_all.str());

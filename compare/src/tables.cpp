@@ -133,7 +133,7 @@ std::vector<const Record*> Inputs::runs() const {
 
 Inputs make_inputs(scene::Scene scene, std::string scene_file, std::optional<Record> sph,
                    std::optional<Record> foam) {
-  Inputs in{std::move(scene), std::move(scene_file), std::move(sph), std::move(foam), {}, {}, {}};
+  Inputs in{std::move(scene), std::move(scene_file), std::move(sph), std::move(foam), {}, {}, {}, {}};
   const scene::Scene& s = in.scene;
   for (const Record* r : in.runs())
     if (r->heights != s.probes.heights)
@@ -176,6 +176,8 @@ Tables make_tables(const Inputs& in) {
     for (const Record* r : in.runs()) T.long_term.push_back(long_term_row(s, *r));
     if (in.sph) T.energy = energy_budget(s, *in.sph);
     T.short_series = wall_series(in);
+    if (in.experiment)
+      T.dam_break = dam_break_rows(s, *in.experiment, in.sph ? &*in.sph : nullptr, in.foam ? &*in.foam : nullptr);
     return T;
   }
 
@@ -457,6 +459,43 @@ std::string markdown(const Inputs& in, const Tables& T) {
 }
 
 
+/// The dam break against its experiment (dam_break.csv): the rows, how
+/// each is measured, and the data's sources.
+std::string experiment_markdown(const Inputs& in, const Tables& T) {
+  const scene::Scene& s = in.scene;
+  std::ostringstream o;
+  auto pc = [](double f) { return fmt("%g %%", 100. * f); };
+  o << "## Against experiment (dam_break.csv)\n\n";
+  if (!in.experiment) {
+    o << "No experiment data was read (compare report --data DIR).\n";
+    return o.str();
+  }
+  o << dam_break_markdown(T.dam_break) << "\n";
+  if (s.experiment.name == scene::ExperimentName::martin_moyce)
+    o << "Martin & Moyce (1952), the column n^2 = 2 (a wide, H = 2a high). front_T: T = t sqrt(g H) / a (t sqrt(2 g / "
+         "a) for H = 2a) when the depth at the gauge x = Z a first exceeds "
+      << pc(kFrontLevel) << " of H, against Table 2's T at that Z (linear between its rows); ok within "
+      << pc(kFrontTol) << ". residual_height: h / H at the gauge nearest the back wall at tau = t sqrt(g / a), "
+         "against Table 6; ok within "
+      << pc(kResidualTol)
+      << ". The table's time origin is uncertain (each run shifted so that T = 1.19 at Z = 1.44). Figures: "
+         "front.png (with Koshizuka & Oka's front, a column L x 2L), residual_height.png.\n\n";
+  else
+    o << "Lobovsky et al. (2014), H = 0.3 m: the far-wall pressure p / (rho0 g H) against t sqrt(g / H) at the "
+         "sensors' heights (y [m]; a dry probe reads 0). peak_p: the largest pressure within "
+      << fmt("%g", kImpactSpan) << " of the first time it reaches " << fmt("%g", kImpactLevel)
+      << " (the first peak), peak_t: when; mean_3_5: the time mean over " << fmt("%g", kMeanFrom)
+      << " <= t sqrt(g / H) <= " << fmt("%g", kMeanTo)
+      << ". Sensor 2 (0.015 m) is held to the experiment's 2.5-97.5 % band over its repeated runs (the band's "
+         "first peaks, the band's means), its peak time to the median's within "
+      << pc(kPeakTimeTol)
+      << "; sensors 1, 3 and 4 are digitised single curves: reported. Figure: sensors.png.\n\n";
+  o << "Data (data/, line 1 of each file):\n\n";
+  for (const auto& f : in.experiment->files) o << "- " << f << "\n";
+  o << "\n";
+  return o.str();
+}
+
 std::string long_term_markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
   const auto& G = s.geometry;
@@ -550,6 +589,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
         << " W/m (rho0 g h0 (v0 + w) (h1 - h0)^3 / (4 h0 h1)) once formed: the rest is the scheme's loss.";
     o << "\n";
   }
+  if (s.experiment.name != scene::ExperimentName::none) o << experiment_markdown(in, T);
   return o.str();
 }
 }  // namespace
@@ -640,6 +680,8 @@ void write_long_term_tables(const Inputs& in, const Tables& T, const std::filesy
     }
   }
   write_file(dir / "gauges.csv", ga.str());
+
+  if (in.scene.experiment.name != scene::ExperimentName::none) write_file(dir / "dam_break.csv", dam_break_csv(T.dam_break));
 }
 
 }  // namespace

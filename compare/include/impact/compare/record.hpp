@@ -60,6 +60,14 @@ struct Record {
 /// Linear interpolation of a sampled series at time ts (NaN outside).
 [[nodiscard]] double at(const std::vector<double>& t, const std::vector<double>& f, double ts);
 
+/// The first time f reaches `level` from below (linear between samples); NaN if never.
+[[nodiscard]] double first_crossing(const std::vector<double>& t, const std::vector<double>& f, double level);
+
+/// Time mean of f over [t0, t1] by the trapezoidal rule, interpolated at the
+/// ends (irregular samples, such as a digitised curve's, weigh by their
+/// spacing); NaN when the samples do not span [t0, t1] or one within is not finite.
+[[nodiscard]] double time_mean(const std::vector<double>& t, const std::vector<double>& f, double t0, double t1);
+
 /// Mean of f over the samples with t0 <= t <= t1 (NaN when the run does not
 /// reach t1, its last sample more than one sample interval short of it, or
 /// no finite sample is in the window).

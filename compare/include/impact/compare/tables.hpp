@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "impact/compare/experiment.hpp"
 #include "impact/compare/long_term.hpp"
 #include "impact/compare/record.hpp"
 #include "impact/scene/scene.hpp"
@@ -24,6 +25,9 @@ struct Inputs {
   /// reproducibility); absent when not run.
   std::optional<Record> sph_repro, foam_repro;
   Record acoustic;  ///< solver "acoustic": the strip series at the probe heights
+  /// The measurements the scene's [experiment] names (compare report --data);
+  /// absent for a scene without one.
+  std::optional<ExperimentData> experiment;
 
   /// The records present, SPH first, then OpenFOAM.
   [[nodiscard]] std::vector<const Record*> runs() const;
@@ -89,6 +93,7 @@ struct Tables {
   ShortTermSeries short_series;
   std::vector<LongTermRow> long_term;  ///< one row per run
   std::optional<EnergyBudget> energy;  ///< the SPH run's (long term)
+  std::vector<DamBreakRow> dam_break;  ///< a tank with [experiment]: both solvers against it
 };
 
 /// Snapshot times that belong to the very short term (ST <= 10 h0 / c0).
@@ -99,7 +104,8 @@ struct Tables {
 /// \brief Write the tables into dir: very_short.csv, wall_agreement.csv,
 ///        wall_impulse.csv, short_term.csv, runup.csv, cavitation.csv for an
 ///        acoustic scene, long_term.csv, energy.csv, runup.csv, gauges.csv
-///        for an incompressible one; runs.csv (each run's
+///        for an incompressible one (and dam_break.csv for a scene with
+///        [experiment]); runs.csv (each run's
 ///        settings and CT), series_<solver>.csv (field peak, wall force, energy
 ///        or water volume, CT at each t),
 ///        wall_pressure_<solver>.csv for each series and tables.md. Each file
