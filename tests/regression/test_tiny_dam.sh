@@ -12,8 +12,14 @@
 #   at T = 2.51, 4.11 at T = 3.33 with T = t sqrt(2 g / a), so dZ/dT = 1.35);
 #   a time difference is free of the experiment's uncertain time origin; 15 %
 #   because the front's tip is two cells deep at 10 cells across the column.
-# The SPH front is held to the bound only (its Riemann dissipation slows it:
-# README, the long term). Arguments: repository root, build folder.
+# - the SPH front (the long-time scheme: the Riemann wall, eta = 3 with the
+#   continuity equation's Riemann dissipation) at both gauges within 10 % of
+#   Martin & Moyce's T (2.51 at Z = 3, 3.22 at Z = 4 interpolated), and the
+#   SPH energy lost by the time the front reaches Z = 4 below 10 % of the
+#   column's potential energy above the bed: before the front meets the far
+#   wall the collapse is nearly inviscid (the old long-time scheme lost 78 %
+#   by 0.5 s and reached Z = 3 70 % late).
+# Arguments: repository root, build folder.
 set -eu
 root=$1 build=$2
 here="$root/tests/regression"
@@ -47,6 +53,12 @@ awk -F, -v a=0.05 -v H=0.1 -v g=9.81 '
         printf "%s: front at x = %g m at %.3f s (Ritter %.3f s)\n", S[i], x[k], t[S[i], k], ritter
         if (t[S[i], k] < ritter) { print "  faster than the shallow-water bound"; bad = 1 }
       }
+    split("2.51 3.22", mm, " ")
+    for (k = 3; k <= n; ++k) if (("sph", k) in t) {
+      T = t["sph", k] * sqrt(2 * g / a)
+      printf "SPH front at Z = %g: T = %.3f against Martin & Moyce %.2f (%+.1f %%, allowed 10 %%)\n", x[k] / a, T, mm[k - 2], 100 * (T / mm[k - 2] - 1)
+      if (T < 0.9 * mm[k - 2] || T > 1.1 * mm[k - 2]) bad = 1
+    }
     if (("foam", 3) in t && ("foam", 4) in t) {
       dZdT = ((x[4] - x[3]) / a) / ((t["foam", 4] - t["foam", 3]) * sqrt(2 * g / a))
       printf "OpenFOAM front speed dZ/dT %.3f against Martin & Moyce 1.35 (allowed 15 %%)\n", dZdT
@@ -54,4 +66,14 @@ awk -F, -v a=0.05 -v H=0.1 -v g=9.81 '
     }
     exit bad
   }' "$tmp/t/gauges.csv" || fail=1
+# The SPH energy budget (energy.csv: t,kinetic,potential,elastic,...) when the
+# front passes Z = 4
+t4=$(awk -F, -v H=0.1 'NR == 1 { next } $1 == "sph" && $4 + 0 > 0.1 * H { print $2; exit }' "$tmp/t/gauges.csv")
+awk -F, -v t4="$t4" -v rho=1000 -v g=9.81 -v a=0.05 -v H=0.1 '
+  NR == 1 { next }
+  NR == 2 { e0 = $2 + $3 + $4 }
+  $1 + 0 <= t4 + 0 { e = $2 + $3 + $4 }
+  END { pe = rho * g * a * H * H / 2; lost = (e0 - e) / pe
+        printf "SPH energy lost by t = %s s (front at Z = 4): %.2f %% of rho g a H^2 / 2 (allowed 10 %%)\n", t4, 100 * lost
+        exit (t4 == "" || lost > 0.10) }' "$tmp/t/energy.csv" || fail=1
 exit $fail

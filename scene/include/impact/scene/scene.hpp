@@ -126,8 +126,10 @@ struct Sph {
   double h_over_d0 = 1.3;  ///< smoothing length over spacing [-]
   SmoothingKernel kernel = SmoothingKernel::cubic_spline;
   double xi = 0.1;         ///< Molteni-Colagrossi density diffusion coefficient [-]
-  /// Subtract the hydrostatic density difference inside the diffusion term
-  /// (Antuono et al. 2012), so that a fluid at rest under gravity stays at rest.
+  /// Subtract the hydrostatic difference inside the diffusion terms (the
+  /// density diffusion's density jump, Antuono et al. 2012; the Riemann
+  /// continuity term's pressure jump), so that a fluid at rest under gravity
+  /// stays at rest.
   bool diffusion_hydrostatic = false;
   double cfl = 0.25;       ///< Courant number of eq. (7) [-]
   double lj_D = 24.525;    ///< Lennard-Jones strength D [m2/s2]; the paper uses 5 g h0
