@@ -1,6 +1,8 @@
 /// \file run.cpp
 #include "impact/sph/run.hpp"
 
+#include <omp.h>
+
 
 #include <algorithm>
 #include <chrono>
@@ -251,6 +253,10 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   // integrator and rates: about 450 bytes per particle.
   scene::require_memory(s, "SPH particles", static_cast<double>(s.sph_particle_count()), 450.);
   Solver S(s, build_impact(s));
+  // The observables' loops run on the solver's threads too: a team of the
+  // runtime's default size would keep an idle thread spinning between
+  // samples (with [sph] threads = 1 it took 3.5 x the run's CPU time).
+  omp_set_num_threads(S.threads());
   RunWriter out(s, S, opt.out_dir);
 
   RunSummary sum;
