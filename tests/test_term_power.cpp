@@ -3,10 +3,10 @@
 ///        continuity and pressure exchange kinetic and elastic energy (their
 ///        powers cancel pair by pair, exactly at uniform density, else up to
 ///        the closed-form second-order term of the V_b form of eq. 2a); the
-///        viscous, Riemann and density-diffusion terms only take energy; and
-///        the powers add up to the energy rate of the solver's own rates and
-///        to the energy change over a short step (gravity's to minus the
-///        potential energy's).
+///        viscous, Riemann (momentum and continuity) and density-diffusion
+///        terms only take energy; and on each wall the powers add up to the
+///        energy rate of the solver's own rates and to the energy change over
+///        a short step (gravity's to minus the potential energy's).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,8 +119,9 @@ TEST(TermPower, ContinuityAndPressureLeaveTheSecondOrderTerm) {
   EXPECT_LT(std::abs(rest), 1e-2 * std::abs(c));  // small: (delta rho / rho)^2 against delta rho / rho
 }
 
-// Random velocities and densities: viscosity, the Riemann dissipation and the
-// density diffusion (without the hydrostatic part) each take energy.
+// Random velocities and densities: viscosity, the Riemann dissipation, the
+// density diffusion and the Riemann continuity term (both without their
+// hydrostatic parts) each take energy.
 TEST(TermPower, DissipativeTermsTakeEnergy) {
   const int ny = 24;
   for (unsigned seed : {3u, 4u, 5u}) {
@@ -129,17 +130,18 @@ TEST(TermPower, DissipativeTermsTakeEnergy) {
     s.physics.density_diffusion = true;
     s.sph.front = scene::Front::riemann;
     s.sph.riemann_eta = 3.;
+    s.sph.riemann_continuity = true;
     Solver S(s, patch(24, ny, 0., 2e3, seed), periodic(ny));
     const auto w = by_name(S.term_power());
-    ASSERT_EQ(w.size(), 5u);
-    for (const char* t : {"viscosity", "Riemann dissipation", "density diffusion"}) {
+    ASSERT_EQ(w.size(), 6u);
+    for (const char* t : {"viscosity", "Riemann dissipation", "density diffusion", "Riemann continuity"}) {
       std::printf("seed %u: %s %.6e W/m\n", seed, t, w.at(t));
       EXPECT_LT(w.at(t), 0.) << t;
     }
   }
 }
 
-// A layer on a bed with every term and gravity: the powers add up to the
+// A layer on a bed with every term and gravity, on each wall: the powers add up to the
 // energy rate of the solver's rates, and to the energy change over a short
 // step (the predictor-corrector's change against the trapezoid of the
 // powers, which differ at second order in the step).
@@ -152,6 +154,7 @@ class TermPowerBudget : public ::testing::TestWithParam<scene::Boundary> {
     s.physics.gravity = s.physics.viscosity = s.physics.density_diffusion = s.physics.lennard_jones = true;
     s.sph.diffusion_hydrostatic = true;
     s.sph.front = scene::Front::riemann;
+    s.sph.riemann_continuity = true;
     s.sph.lj_D = 5. * kG * kH;
     s.sph.boundary = boundary;
     const Tait eos(kRho0, kC0, 7.);
@@ -208,7 +211,7 @@ TEST_P(TermPowerBudget, PowersAddUpToTheEnergyRate) {
   Solver S = layer(GetParam());
   const auto& w0 = S.term_power();
   const auto names = by_name(w0);
-  ASSERT_EQ(names.size(), 7u);
+  ASSERT_EQ(names.size(), 8u);
   ASSERT_EQ(std::string(w0.back().name), "gravity");
   EXPECT_NE(names.at("Lennard-Jones"), 0.);  // the jitter brings fluid within d0 of the bed
   double term_scale = 0.;  // continuity and pressure nearly cancel: the tolerances scale with the terms
@@ -240,5 +243,6 @@ TEST_P(TermPowerBudget, PowersAddUpToTheEnergyRate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Boundaries, TermPowerBudget,
-                         ::testing::Values(scene::Boundary::paper, scene::Boundary::adami),
+                         ::testing::Values(scene::Boundary::paper, scene::Boundary::adami,
+                                           scene::Boundary::riemann),
                          [](const auto& p) { return std::string(scene::to_string(p.param)); });
