@@ -34,7 +34,7 @@
 ///  - the checks that stopped a run (impact::sph::Blowup) and the CT.
 ///
 ///   standing_wave [--scene FILE] [--periods N] [--h-over-d0 X] [--kernel K]
-///                 [--set table.key=value]... [--still] [--power-every N]
+///                 [--set table.key=value]... [--still] [--power-every N] [--series FILE]
 ///
 /// The last line of output is `loss per period: X %`, the kinetic-energy
 /// peaks' figure of the wave run.
