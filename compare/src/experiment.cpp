@@ -124,6 +124,22 @@ void martin_moyce_rows(const scene::Scene& s, const ExperimentData& e, const std
     else row.status = judged(row, kFrontTol, differs);
     out.push_back(row);
   }
+  // The same on Martin & Moyce's time origin (T = 1.19 at Z = 1.44).
+  const FrontPoint* origin = nullptr;
+  for (const FrontPoint& f : front)
+    if (std::abs(f.Z - kOriginZ) <= 1e-3 * kOriginZ && std::isfinite(f.T)) origin = &f;
+  for (const double Z : kFrontZ) {
+    const FrontPoint* p = nullptr;
+    for (const FrontPoint& f : front)
+      if (std::abs(f.Z - Z) <= 1e-3 * Z) p = &f;
+    const double T = p && origin ? p->T - origin->T + kOriginT : kNaN;
+    DamBreakRow row = make_row(solver, "front_T_origin", Z, T, at(e.front.y, e.front.x, Z));
+    if (!r) row.status = "not run";
+    else if (!origin) row.status = "no front at a gauge at x = " + g4(kOriginZ) + " a = " + g4(kOriginZ * a) + " m";
+    else if (!row.measured) row.status = "not reached by the run's end";
+    else row.status = judged(row, kFrontTol, differs);
+    out.push_back(row);
+  }
   const std::optional<Curve> h = r ? residual_height(s, *r) : std::nullopt;
   for (const double tau : kResidualTau) {
     DamBreakRow row = make_row(solver, "residual_height", tau, h ? at(h->x, h->y, tau) : kNaN,

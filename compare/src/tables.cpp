@@ -478,7 +478,9 @@ std::string experiment_markdown(const Inputs& in, const Tables& T) {
       << pc(kFrontTol) << ". residual_height: h / H at the gauge nearest the back wall at tau = t sqrt(g / a), "
          "against Table 6; ok within "
       << pc(kResidualTol)
-      << ". The table's time origin is uncertain (each run shifted so that T = 1.19 at Z = 1.44). Figures: "
+      << ". The table's time origin is its own: each run was shifted so that T = 1.19 at Z = 1.44, the gate's "
+         "opening taking a while; front_T_origin sets the run's origin the same way (its T at Z = 1.44 made "
+         "1.19), front_T keeps t = 0 at the release. Figures: "
          "front.png (with Koshizuka & Oka's front, a column L x 2L), residual_height.png.\n\n";
   else
     o << "Lobovsky et al. (2014), H = 0.3 m: the far-wall pressure p / (rho0 g H) against t sqrt(g / H) at the "

@@ -67,6 +67,10 @@ inline constexpr double kFrontTol = 0.05, kResidualTol = 0.05, kPeakTimeTol = 0.
 inline constexpr double kFrontLevel = 0.05;
 /// The front's T at these Z = x / a, the residual height at these tau.
 inline constexpr double kFrontZ[] = {2., 3., 4.};
+/// Martin & Moyce's time origin: each of their runs was shifted so that the
+/// front passes Z = 1.44 at T = 1.19 (the gate's opening is not t = 0);
+/// front_T_origin sets a run's origin the same way (a gauge at x = 1.44 a).
+inline constexpr double kOriginZ = 1.44, kOriginT = 1.19;
 inline constexpr double kResidualTau[] = {1., 2., 3., 4., 5.};
 /// The impact on a wall sensor: from the first time p / (rho g H) reaches
 /// kImpactLevel to kImpactSpan later (in t sqrt(g / H)); its first peak is

@@ -42,7 +42,10 @@ enum class SmoothingKernel {
 /// Which fluid particles [physics] shifting moves.
 enum class ShiftingScope {
   tension,  ///< only those in tension (p < 0): the impact's compression is left as the scheme makes it
-  all,      ///< every fluid particle (the delta+ scheme as published): the pairing of long runs under gravity
+  /// every fluid particle (the delta+ scheme as published): the pairing of
+  /// long runs under gravity; free-surface particles by the anti-clumping
+  /// part of their neighbours closer than d0 alone (thin sheets, spray)
+  all,
 };
 
 /// OpenFOAM's time scheme ([foam] ddt).

@@ -16,6 +16,8 @@
 ///        not shifted; below `near_surface_divr` it is shifted along the
 ///        surface only (the part along n = -sum_b V_b grad_a W_ab / |...| is
 ///        removed), so that the surface neither diffuses outwards nor crowds.
+///        With `surface_anticlumping` a free-surface particle moves by the
+///        anti-clumping part of its neighbours closer than d0 alone.
 ///
 ///        The density follows the move to first order (Lind et al. 2012):
 ///        rho_a += dr_a . grad rho_a, grad rho_a = sum_b V_b (rho_b - rho_a)
@@ -41,6 +43,7 @@ struct alignas(64) ShiftSum {
   Real nx = 0., ny = 0.;    ///< sum_b V_b grad_a W_ab [1/m] (minus the surface normal)
   Real rx = 0., ry = 0.;    ///< sum_b V_b (rho_b - rho_a) grad_a W_ab [kg/m4]
   Real divr = 0.;           ///< -sum_b V_b r_ab . grad_a W_ab [-]
+  Real cx = 0., cy = 0.;    ///< sum_b R max((W/W(d0))^n - 1, 0) V_b grad_a W_ab [1/m]: neighbours closer than d0
 };
 
 /// \brief The shifting term: its constants, what one pair adds to the sums,
@@ -52,6 +55,11 @@ struct ParticleShifting {
   Real surface_divr = 1.5;  ///< div r below this: a free-surface particle, not shifted
   Real near_surface_divr = 1.9;  ///< div r below this: near a free surface, shifted along it only
   Real max_step;       ///< largest shift per step [m]
+  /// A free-surface particle moves by the anti-clumping part alone, from the
+  /// neighbours closer than d0 (the cx, cy sum): a thin sheet or a spray has
+  /// no bulk pressure to keep two particles apart, and the kernel's gradient
+  /// vanishes between coincident ones. Off: a free-surface particle stays put.
+  bool surface_anticlumping = false;
 
   /// What the pair {a, b} adds to a's sums (into sa) and to b's (into sb);
   /// W, F the kernel and (dW/dr)/r at the pair's distance.
@@ -68,6 +76,11 @@ struct ParticleShifting {
     sa.rx += b.vol * drho * F * rx;
     sa.ry += b.vol * drho * F * ry;
     sa.divr -= b.vol * r2 * F;
+    const Real c = R * std::max(w2 * w2 - 1., 0.) * F;  // 0 from d0 on
+    sa.cx += b.vol * c * rx;
+    sa.cy += b.vol * c * ry;
+    sb.cx -= a.vol * c * rx;
+    sb.cy -= a.vol * c * ry;
     sb.gx -= a.vol * f * rx;  // grad_b W_ba = -r_ab F
     sb.gy -= a.vol * f * ry;
     sb.nx -= a.vol * F * rx;
@@ -99,6 +112,8 @@ struct ParticleShifting {
       o.rx += acc.sum.rx;
       o.ry += acc.sum.ry;
       o.divr += acc.sum.divr;
+      o.cx += acc.sum.cx;
+      o.cy += acc.sum.cy;
     }
   };
 
@@ -130,10 +145,15 @@ struct ParticleShifting {
   /// The shift of a particle over a step dt from its sums (0 at a free surface).
   void shift(const ShiftSum& s, Real dt, Real& dx, Real& dy) const noexcept {
     dx = dy = 0.;
-    if (s.divr < surface_divr) return;
-    dx = -coeff * dt * s.gx;
-    dy = -coeff * dt * s.gy;
-    if (s.divr < near_surface_divr) {
+    if (s.divr < surface_divr) {
+      if (!surface_anticlumping) return;
+      dx = -coeff * dt * s.cx;
+      dy = -coeff * dt * s.cy;
+    } else {
+      dx = -coeff * dt * s.gx;
+      dy = -coeff * dt * s.gy;
+    }
+    if (s.divr >= surface_divr && s.divr < near_surface_divr) {
       const Real n2 = s.nx * s.nx + s.ny * s.ny;
       if (n2 > 0.) {
         const Real along = (dx * s.nx + dy * s.ny) / n2;
