@@ -12,7 +12,7 @@ endif()
 
 # Help.
 expect_help("compare" "Usage: compare \\[OPTIONS\\] SUBCOMMAND.*report.*check.*summary.*metrics" ${COMPARE})
-expect_help("compare report" "Usage: compare report \\[OPTIONS\\] SCENE.*--set.*--sph.*--foam.*--out.*--no-figures"
+expect_help("compare report" "Usage: compare report \\[OPTIONS\\] SCENE.*--set.*--sph.*--foam.*--data.*--out.*--no-figures"
   ${COMPARE} report)
 expect_help("compare SCENE" "Usage: compare report " ${COMPARE} ${scene})
 expect_help("compare check" "Usage: compare check \\[OPTIONS\\] DIR.*--tolerances" ${COMPARE} check)
@@ -55,6 +55,15 @@ expect_exit("unreadable SPH run" ${EXIT_BAD_INPUT} "not-a-run.h5"
   ${COMPARE} metrics ${scene} --sph ${WORK}/not-a-run.h5)
 expect_exit("missing OpenFOAM case" ${EXIT_BAD_INPUT} "no-such-case: no such case folder"
   ${COMPARE} report ${scene} --foam ${WORK}/no-such-case --out ${WORK}/out)
+# A dam break against experiment needs the measurements (--data, the repository's data/).
+set(dam ${SRC}/scenes/dambreak-lobovsky.toml)
+expect_refused("experiment without --data" ${EXIT_BAD_INPUT}
+  "dambreak-lobovsky.toml: \\[experiment\\] name = \"lobovsky\": its measurements need --data DIR"
+  ${COMPARE} report ${dam} --out ${WORK}/out-experiment)
+file(MAKE_DIRECTORY ${WORK}/no-data)
+expect_refused("experiment data missing" ${EXIT_BAD_INPUT}
+  "no-data/lobovsky2014_H300_sensor2_percentiles_aquagpusph.csv: cannot open"
+  ${COMPARE} report ${dam} --data ${WORK}/no-data --out ${WORK}/out-experiment)
 
 # SPH run files made by the sph command on the scene at d0 = 0.05 m (a few
 # steps, well under a second): a good one, one whose [checks] stop it, and

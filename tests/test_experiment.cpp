@@ -9,10 +9,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
+#include "impact/compare/check.hpp"
 #include "impact/compare/experiment.hpp"
 #include "impact/compare/record.hpp"
+#include "impact/compare/summary.hpp"
 #include "impact/scene/scene.hpp"
 
 using namespace impact;
@@ -142,7 +145,15 @@ TEST(Experiment, MartinMoyceFrontAndResidualHeight) {
       EXPECT_FALSE(row.measured);
       EXPECT_EQ(row.status, "not run");
     }
-  EXPECT_EQ(rows.size(), 2u * (3u + 5u));
+  for (const char* solver : {"sph", "foam"}) {
+    int front = 0, residual = 0;
+    for (const auto& row : rows) {
+      front += row.solver == solver && row.metric == "front_T";
+      residual += row.solver == solver && row.metric == "residual_height";
+    }
+    EXPECT_EQ(front, 3) << solver;
+    EXPECT_EQ(residual, 5) << solver;
+  }
 }
 
 TEST(Experiment, MartinMoyceRowsSayWhyAValueIsMissing) {
@@ -340,5 +351,34 @@ TEST(Experiment, DamBreakCsvReadsBackAsWritten) {
   const std::string md = compare::dam_break_markdown(back);
   EXPECT_NE(md.find("| SPH | front_T | 2 | 1.8 | 1.73 | +4.0 % | ok |"), std::string::npos) << md;
   EXPECT_NE(md.find("| OpenFOAM | peak_p | 0.015 | - | 1.87 | - | not run |"), std::string::npos) << md;
+  fs::remove_all(d);
+}
+
+TEST(Experiment, ReportAndCheckOfADamBreakFolder) {
+  // A dam break's folder as compare report leaves it: REPORT.md has its rows
+  // under "Against experiment"; check holds it to none of the long term's
+  // targets (the bore's, the run-up of the two solvers), a jet's folder to the run-up.
+  const fs::path d = temp_dir("report"), tank = d / "tank", jet = d / "jet";
+  fs::create_directories(tank);
+  fs::create_directories(jet);
+  const std::string head = "solver,fr,regime,runup_m,runup_t_s,h1_m,h1_theory_m,bore_speed_mps,bore_speed_theory_mps,"
+                           "wall_force_npm,ref_force_npm,ct_s,status\n";
+  std::ofstream(tank / "long_term.csv") << head << "sph,0,dam break,0.1,,,,,,,,1,\"ok\"\nfoam,0,dam break,0.3,,,,,,,,1,\"ok\"\n";
+  std::ofstream(jet / "long_term.csv") << head << "sph,3,jet,0.1,,,,,,,,1,\"ok\"\nfoam,3,jet,0.3,,,,,,,,1,\"ok\"\n";
+  for (const fs::path& p : {tank, jet}) std::ofstream(p / "runs.csv") << "solver,scene,settings,ct_s,steps,source\n";
+  std::ofstream(tank / "dam_break.csv")
+      << compare::dam_break_csv({{"sph", "front_T", 3., 2.6, 2.51, 2.6 / 2.51 - 1., "ok"}});
+  std::ofstream(d / "targets.toml") << "[long_term]\nrunup = 0.15\nh1 = 0.03\n";
+  const auto results = compare::check(d / "targets.toml", {tank, jet});
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_NE(results[0].what.find("jet"), std::string::npos) << results[0].what;
+  compare::write_summary({tank, jet}, d / "report");
+  std::ifstream f(d / "report" / "REPORT.md");
+  const std::string report((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto section = report.find("## Against experiment\n");
+  ASSERT_NE(section, std::string::npos) << report;
+  EXPECT_NE(report.find("### tank\n", section), std::string::npos);
+  EXPECT_EQ(report.find("### jet\n", section), std::string::npos);
+  EXPECT_NE(report.find("| SPH | front_T | 3 | 2.6 | 2.51 | +3.6 % | ok |"), std::string::npos) << report;
   fs::remove_all(d);
 }

@@ -111,7 +111,8 @@ struct Tolerances {
   std::vector<std::pair<std::string, double>> short_term;
   /// [long_term] h1, speed, force (each solver's reflected bore against the
   /// shallow-water jump, relative; rows of the jet regime are not judged on
-  /// them) and runup (the largest run-up, SPH against OpenFOAM, relative)
+  /// them) and runup (the largest run-up, SPH against OpenFOAM, relative);
+  /// a dam break's folder is judged on none of them
   std::vector<std::pair<std::string, double>> long_term;
 };
 
@@ -338,7 +339,10 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
     if (long_term && !tol.long_term.empty()) {
       const Csv c = read_csv(dir / "long_term.csv");
       auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
-      for (const auto& [k, lim] : tol.long_term) {
+      // A dam break is held to its experiment (dam_break.csv), not to these.
+      bool dam_break = false;
+      for (const auto& r : c.rows) dam_break = dam_break || r[c.col("regime")] == "dam break";
+      for (const auto& [k, lim] : dam_break ? decltype(tol.long_term){} : tol.long_term) {
         if (k == "runup") {
           double a = std::nan(""), b = std::nan("");
           for (const auto& r : c.rows) (r[c.col("solver")] == "sph" ? a : b) = c.number(r, "runup_m");
