@@ -116,6 +116,9 @@ TEST(Experiment, MartinMoyceFrontAndResidualHeight) {
   const double want[] = {1.5 * 1.04, 2.5 * 1.06, 3.5 * 0.9};
   compare::Record r = run("sph", 1e-3, 0.42);
   for (int k = 0; k < 3; ++k) add_ramp_gauge(r, (2. + k) * a, want[k] / T_per_s - compare::kFrontLevel * H, 1.);
+  // The gauge of Martin & Moyce's time origin (Z = 1.44), the front there at
+  // T = 1: front_T_origin is front_T shifted by 1.19 - 1.
+  add_ramp_gauge(r, compare::kOriginZ * a, 1. / T_per_s - compare::kFrontLevel * H, 1.);
   // The back-wall gauge at 0.1 a: h = H (1 - 0.115 tau) with tau = t sqrt(g / a).
   r.gauge_x.push_back(0.1 * a);
   r.gauge_depth.emplace_back();
@@ -128,6 +131,12 @@ TEST(Experiment, MartinMoyceFrontAndResidualHeight) {
     EXPECT_NEAR(*row.measured, want[k], 1e-9);
     EXPECT_NEAR(*row.experiment, 1.5 + k, 1e-12);
     EXPECT_EQ(row.status, k == 0 ? "ok" : "off");
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto& row = find(rows, "sph", "front_T_origin", 2. + k);
+    ASSERT_TRUE(row.measured && row.experiment) << row.status;
+    EXPECT_NEAR(*row.measured, want[k] - 1. + compare::kOriginT, 1e-9);
+    EXPECT_NEAR(*row.experiment, 1.5 + k, 1e-12);
   }
   for (double tau : compare::kResidualTau) {
     const auto& row = find(rows, "sph", "residual_height", tau);
