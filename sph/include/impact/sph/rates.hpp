@@ -44,11 +44,11 @@ struct SharedWall {
 
 /// \brief The Riemann wall (Zhang, Hu & Adams 2017; as SPHinXsys applies it):
 ///        each fluid neighbour f sees the wall particle w with a state of its
-///        own, mirrored from f's: the pressure p_w = p_f + rho_f g max(y_f - y_w, 0)
-///        (f's pressure plus the hydrostatic head down to the wall particle:
-///        a wall particle above f adds no suction, so the wall above a free
-///        surface does not pull the surface to it; at or above the
-///        cavitation floor), the density from it by the linearised EOS,
+///        own, mirrored from f's: the pressure p_w = p_f + rho_f g (y_f - y_w)
+///        (f's pressure plus the hydrostatic head between them; for a wall
+///        particle above f not below min(p_f, 0), so that the wall above a
+///        free surface, whose mirror holds air, does not pull the surface to
+///        it; at or above the cavitation floor), the density from it by the linearised EOS,
 ///        and f's velocity with its normal part reversed (free slip; at a
 ///        corner, which has no normal, the whole velocity). No average over
 ///        the fluid rows: each row meets the wall with its own pressure, so
@@ -74,7 +74,10 @@ struct MirrorWall {
       s.v = -f.v;
     }
     const Real pf = f.p();
-    const Real p = std::max(pf + f.rho * g * std::max(dy, 0.), p_floor);
+    // above the water the mirror holds air: no suction from wall particles
+    // above f unless f itself is in tension
+    const Real head = pf + f.rho * g * dy;
+    const Real p = std::max(dy < 0. ? std::max(head, std::min(pf, 0.)) : head, p_floor);
     s.rho = f.rho + (p - pf) * inv_c02;
     s.inv_rho = 1. / s.rho;
     s.log_rho = f.log_rho + (s.rho - f.rho) * f.inv_rho;
