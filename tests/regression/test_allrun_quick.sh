@@ -62,4 +62,22 @@ for scene in long-fr0.1 long-fr2.86; do
     [ ! -e "$d/very_short.csv" ] || fail "$d/very_short.csv: a long-term scene has no acoustic tables"
     pngs "$d" long_term energy flow_0.5
 done
+# The dam breaks (with --quick a tenth of the column across, to half their
+# end time): dam_break.csv with values of both solvers against the
+# experiment, and the figures against it.
+grep -q "^## Against experiment" "$r/REPORT.md" || fail "REPORT.md has no section against experiment"
+for scene in dambreak-martin-moyce dambreak-lobovsky; do
+    d="$r/$scene"
+    header "$d/dam_break.csv" "solver,metric,z_or_x,measured,experiment,rel_err,status"
+    header "$d/long_term.csv" "solver,fr,regime,runup_m,runup_t_s,h1_m,h1_theory_m,bore_speed_mps,bore_speed_theory_mps,wall_force_npm,ref_force_npm,ct_s,status"
+    # every row has the experiment's value; a missing measured value says why
+    awk -F, 'NR > 1 && ($5 == "" || ($4 == "" && $7 ~ /^"(ok|off|reported)/)) { bad = 1; print } END { exit bad }' \
+        "$d/dam_break.csv" || fail "$d/dam_break.csv: a row without the experiment's value or without a reason"
+done
+for s in sph foam; do
+    n=$(awk -F, -v s="$s" '$1 == s && $4 != "" { n++ } END { print n + 0 }' "$r/dambreak-martin-moyce/dam_break.csv")
+    [ "$n" -ge 3 ] || fail "dambreak-martin-moyce/dam_break.csv: $n measured values for $s, expected the front and the residual height"
+done
+pngs "$r/dambreak-martin-moyce" front residual_height
+pngs "$r/dambreak-lobovsky" sensors
 echo "Allrun --quick: report, tables and figures present"
