@@ -8,3 +8,8 @@ target_link_libraries(impact_foam_settings PUBLIC impact::scene PRIVATE impact::
 
 add_executable(foam-settings src/foam_settings_main.cpp)
 target_link_libraries(foam-settings PRIVATE impact::foam_settings CLI11::CLI11 impact::warnings)
+
+# The suite's own compressible solver, where the OpenFOAM source is at hand.
+if(NOT IMPACT_SANITIZE)
+  add_subdirectory(solvers)
+endif()

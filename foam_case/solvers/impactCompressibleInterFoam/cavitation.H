@@ -1,0 +1,195 @@
+/*---------------------------------------------------------------------------*\
+    impactCompressibleInterFoam: the suite's compressible two-phase solver.
+
+    Cavitation that keeps the water's mass: a homogeneous-equilibrium branch
+    of the water's equation of state below the vapour pressure.
+
+    Above p_v the water is the case's perfectFluid, rho = rho0' + psi p.
+    Below it the liquid-vapour mixture's density runs linearly from the
+    saturated liquid's at p_v to nothing at p = 0:
+
+        rho(p) = rho_sat p / p_v,     rho_sat = rho0' + psi p_v,
+
+    a compressibility rho_sat / p_v (0.43 s^2/m^2 for water at 2340 Pa, a
+    mixture sound speed of 1.5 m/s, the order of the homogeneous-equilibrium
+    sound speed of a water-vapour mixture at that pressure), so a cavity
+    opens at a pressure between 0 and p_v and the vapour fraction is
+    1 - rho / rho_sat (the vapour's own 0.017 kg/m^3 is neglected).
+
+    How it enters the solver:
+    - before the pressure equation (after the thermo's update) the water's
+      density and compressibility are set from the branch where p < p_v, so
+      the pressure equation solves continuity with the branch's psi;
+    - the pressure equation runs unclipped (pMin far below any pressure),
+      and its density update, rho += psi dp, is continuity's density;
+    - after it, in each water cell (alpha >= 0.5) that is on the branch or
+      was at the start of the step, the pressure is the branch's inverse of
+      that density: the density stays what continuity made it (no mass is
+      created or lost) and the pressure follows it. Air cells (alpha < 0.5)
+      keep the case's floor pMin, as Debian's solver does.
+    The clipped solver instead holds rho at rho(pMin) while the flux keeps
+    the expansion: water is created in every clipped cell.
+
+    Chosen by constant/cavitationProperties: model none (Debian's solver,
+    bit for bit) or barotropic with pVapour.
+\*---------------------------------------------------------------------------*/
+#ifndef impactCavitation_H
+#define impactCavitation_H
+
+#include "fvCFD.H"
+#include "rhoThermo.H"
+
+namespace Foam
+{
+namespace impact
+{
+
+class cavitation
+{
+    bool on_ = false;
+    scalar pVapour_ = 0;
+    scalar alphaWater_ = 0.5;   // a cell is the water's at alpha.water >= this
+    scalar pFloor_ = 1;         // the lowest pressure of a water cell [Pa]
+    scalarField psiLiquid_;     // the liquid's compressibility, this step
+    scalarField rhoSat_;        // the liquid's density at pVapour, this step
+    boolList branch_;           // on the branch at the start of the step
+    label cells_ = 0;           // water cells on the branch after the step
+
+public:
+    explicit cavitation(const fvMesh& mesh)
+    {
+        IOdictionary dict
+        (
+            IOobject
+            (
+                "cavitationProperties",
+                mesh.time().constant(),
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::NO_WRITE
+            )
+        );
+        const word model = dict.lookupOrDefault<word>("model", "none");
+        if (model == "barotropic")
+        {
+            on_ = true;
+            pVapour_ = readScalar(dict.lookup("pVapour"));
+            alphaWater_ = dict.lookupOrDefault<scalar>("alphaWater", 0.5);
+            pFloor_ = dict.lookupOrDefault<scalar>("pFloor", 1.0);
+            if (pVapour_ <= 0 || pFloor_ <= 0 || pFloor_ >= pVapour_)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "pVapour " << pVapour_ << " Pa and pFloor " << pFloor_
+                    << " Pa: expected 0 < pFloor < pVapour" << exit(FatalIOError);
+            }
+            if (alphaWater_ <= 0 || alphaWater_ > 1)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "alphaWater " << alphaWater_
+                    << ": expected 0 < alphaWater <= 1" << exit(FatalIOError);
+            }
+            psiLiquid_.setSize(mesh.nCells(), 0);
+            rhoSat_.setSize(mesh.nCells(), 0);
+            branch_.setSize(mesh.nCells(), false);
+            Info<< "Cavitation: the barotropic branch below pVapour " << pVapour_
+                << " Pa in cells with alpha.water >= " << alphaWater_ << nl << endl;
+        }
+        else if (model != "none")
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown cavitation model " << model
+                << " (expected none or barotropic)" << exit(FatalIOError);
+        }
+    }
+
+    bool on() const { return on_; }
+    label cells() const { return cells_; }
+
+    // After the thermo's update, which left the liquid's rho and psi at p in
+    // every cell: keep those for the step, and put the branch's rho and psi
+    // where p < pVapour.
+    void correctThermo(const volScalarField& p, rhoThermo& water)
+    {
+        if (!on_) return;
+        scalarField& rho = water.rho().primitiveFieldRef();
+        scalarField& psi =
+            const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
+        forAll(p, i)
+        {
+            psiLiquid_[i] = psi[i];
+            rhoSat_[i] = rho[i] + psi[i]*(pVapour_ - p[i]);
+            branch_[i] = p[i] < pVapour_;
+            if (branch_[i])
+            {
+                rho[i] = rhoSat_[i]*p[i]/pVapour_;
+                psi[i] = rhoSat_[i]/pVapour_;
+            }
+        }
+    }
+
+    // After a pressure corrector (run with no floor): in the water cells on
+    // the branch, or on it at the start of the step, the pressure of the
+    // density continuity gave (the thermo's rho, left as it is); the air
+    // cells floored at pMinAir; the water's psi of the branch each cell is
+    // now on, for the next corrector; p_rgh from p, and p's boundary values
+    // from p_rgh's.
+    void correctPressure
+    (
+        volScalarField& p,
+        volScalarField& p_rgh,
+        const volScalarField& rho,
+        const volScalarField& gh,
+        const volScalarField& alpha1,
+        rhoThermo& water,
+        const scalar pMinAir
+    )
+    {
+        if (!on_) return;
+        const scalarField& rho1 = water.rho().primitiveField();
+        scalarField& psi1 =
+            const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
+        scalarField& pc = p.primitiveFieldRef();
+        cells_ = 0;
+        forAll(pc, i)
+        {
+            if (alpha1[i] < alphaWater_)
+            {
+                pc[i] = max(pc[i], pMinAir);
+                continue;
+            }
+            if (pc[i] >= pVapour_ && !branch_[i] && rho1[i] >= rhoSat_[i])
+            {
+                continue;
+            }
+            if (rho1[i] < rhoSat_[i])
+            {
+                pc[i] = max(pVapour_*rho1[i]/rhoSat_[i], pFloor_);
+                psi1[i] = rhoSat_[i]/pVapour_;
+                ++cells_;
+            }
+            else
+            {
+                pc[i] = pVapour_ + (rho1[i] - rhoSat_[i])/psiLiquid_[i];
+                psi1[i] = psiLiquid_[i];
+            }
+        }
+        p_rgh.primitiveFieldRef() = pc - rho.primitiveField()*gh.primitiveField();
+        p_rgh.correctBoundaryConditions();
+        volScalarField::Boundary& pb = p.boundaryFieldRef();
+        forAll(pb, patchi)
+        {
+            pb[patchi] ==
+                max
+                (
+                    p_rgh.boundaryField()[patchi]
+                  + rho.boundaryField()[patchi]*gh.boundaryField()[patchi],
+                    pFloor_
+                );
+        }
+    }
+};
+
+} // namespace impact
+} // namespace Foam
+
+#endif
