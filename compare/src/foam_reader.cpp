@@ -429,15 +429,27 @@ Record read_foam(const fs::path& case_dir) {
       },
       tol);
   check_covers(probes, (pp / schema::wall_probes.name).string(), interval, dt, end_gap, end);
-  // A restart: the series are joined, but compressibleInterFoam keeps state
-  // that the time folders do not hold (the alpha source dgdt and the old-time
-  // copies of rho, alpha.air, the phase densities and K, made afresh on
-  // reading), so a restarted run departs from the straight one.
+  // The application that ran (controlDict, set by Allrun): the suite's own
+  // impactCompressibleInterFoam, or Debian's compressibleInterFoam where the
+  // suite's was not built.
+  const auto cd = entries(case_dir / "system" / "controlDict");
+  const auto app = cd.find("application");
+  const bool debian_solver = !inco && (app == cd.end() || app->second == schema::compressible_solver);
+  if (const auto cav = cs.find(schema::key::cavitation);
+      debian_solver && cav != cs.end() && cav->second != "none")
+    r.warnings.push_back(case_dir.string() +
+                         ": Debian's compressibleInterFoam ran (the suite's impactCompressibleInterFoam was "
+                         "not built): it clips the pressure at pMin and creates water there, so its water mass "
+                         "is not conserved");
+  // A restart: the series are joined, but Debian's compressibleInterFoam
+  // keeps state that the time folders do not hold (the alpha source dgdt and
+  // the phase densities after the pressure equation), so its restarted run
+  // departs from the straight one; the suite's solver writes that state.
   std::vector<double> starts;
   for (const auto& d : fs::directory_iterator(pp / schema::wall_probes.name))
     if (const auto t = number(d.path().filename().string()); d.is_directory() && t) starts.push_back(*t);
   std::sort(starts.begin(), starts.end());
-  if (starts.size() > 1 && !inco) {
+  if (starts.size() > 1 && debian_solver) {
     std::string at;
     for (std::size_t k = 1; k < starts.size(); ++k) {
       char b[32];
@@ -632,8 +644,6 @@ Record read_foam(const fs::path& case_dir) {
     }
     if (n > 0) ranks = n;
   }
-  const auto cd = entries(case_dir / "system" / "controlDict");
-  const auto app = cd.find("application");
   char b[160];
   if (inco) {
     const auto co = cs.find("maxCo");

@@ -21,6 +21,8 @@ inline constexpr const char* cell = "cell";              ///< square cell size [
 inline constexpr const char* snapshotTimes = "snapshotTimes";          ///< list [s]
 inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dictionary of snapshot<k>
 inline constexpr const char* pMin = "pMin";                  ///< lowest absolute pressure [Pa]
+inline constexpr const char* cavitation = "cavitation";      ///< the suite solver's cavitation model: none | barotropic
+inline constexpr const char* pVapour = "pVapour";            ///< vapour pressure, absolute [Pa]
 inline constexpr const char* fieldEvery = "fieldEvery";      ///< time steps between writes of p, alpha.water
 inline constexpr const char* checkCourantMax = "checkCourantMax";    ///< the log check's Courant limit
 inline constexpr const char* checkPressureMax = "checkPressureMax";  ///< the log check's highest pressure (p) [Pa]
@@ -59,6 +61,10 @@ inline constexpr FunctionObject sampling[] = {wall_probes, cell_probes, pressure
 inline constexpr FunctionObject sampling_incompressible[] = {wall_probes,  cell_probes, pressure_min_max,
                                                              water_volume, wall_force,  wall_column,
                                                              water_gauges};
+
+/// The suite's own compressible solver (foam_case/solvers/): Allrun runs it
+/// in place of compressible_solver where the build made it.
+inline constexpr const char* suite_solver = "impactCompressibleInterFoam";
 
 /// The applications caseSettings' solver names.
 inline constexpr const char* compressible_solver = "compressibleInterFoam";

@@ -235,6 +235,11 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   put(schema::key::pMin, num(c.p_min),
       s.physics.pressure_floor ? "lowest absolute pressure: [fluid] p_vapour ([physics] pressure_floor) [Pa]"
                                : "lowest absolute pressure the solver allows (no [physics] pressure_floor) [Pa]");
+  put(schema::key::cavitation, s.physics.pressure_floor ? "barotropic" : "none",
+      s.physics.pressure_floor ? "[physics] pressure_floor: the water's density below pVapour follows continuity "
+                                 "(impactCompressibleInterFoam; Debian's solver clips at pMin instead)"
+                               : "no cavitation model ([physics] pressure_floor = false)");
+  put(schema::key::pVapour, num(s.fluid.p_vapour), "[fluid] p_vapour, absolute [Pa]");
   put("waterR", num(c.water_R), "perfectFluid R = c0^2/TAmb, psi = 1/(R T) = 1/c0^2");
   put("waterRho0", num(c.water_rho0), "perfectFluid rho0 = rho0 - pAmb/c0^2, so rho(pAmb) = rho0");
   put("waterMu", num(f.rho0 * f.nu), "dynamic viscosity rho0 nu [Pa s]");

@@ -31,9 +31,12 @@ grep -q '^startFrom       latestTime;' system/controlDict
 set +u
 . /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true  # its status means nothing
 set -u
+# The application Allrun ran (the suite's solver where it was built)
+app=$(foamDictionary -entry application -value system/controlDict)
+bin=$app
+[ -x "${IMPACT_BUILD_DIR:-}/foam_case/solvers/$app" ] && bin=$IMPACT_BUILD_DIR/foam_case/solvers/$app
 solve() {
-    compressibleInterFoam > "log.compressibleInterFoam.$1" 2>&1 ||
-        { tail -n 25 "log.compressibleInterFoam.$1"; exit 1; }
+    "$bin" > "log.$app.$1" 2>&1 || { tail -n 25 "log.$app.$1"; exit 1; }
 }
 start=$(date +%s.%N)
 solve restart

@@ -210,8 +210,8 @@ TEST(FoamReader, SnapshotsOfTheMidPlane) {
 // alpha div(phi) on reading, which removes dt dgdt = 6e-4 of water fraction
 // from compressed cells in the first step) and the old-time copies of rho,
 // alpha.air, the phase densities and K (made only after the first step has
-// changed them); a solver that writes them cannot be built from Debian's
-// packages. So the reader warns when it joins a restart.
+// changed them). So the reader warns when it joins a restart of Debian's
+// solver; the suite's own (foam_case/solvers/) writes and reads that state.
 TEST(FoamReader, RestartedRunJoinsItsFolders) {
   SKIP_WITHOUT_FOAM();
   const Record& a = run("serial");
@@ -222,8 +222,14 @@ TEST(FoamReader, RestartedRunJoinsItsFolders) {
   EXPECT_EQ(b.snapshots.size(), a.snapshots.size());
   for (std::size_t i = 0; i < a.t.size(); ++i) EXPECT_NEAR(b.t[i], a.t[i], 1e-12);
   EXPECT_TRUE(a.warnings.empty());
-  ASSERT_EQ(b.warnings.size(), 1u);
-  EXPECT_NE(b.warnings[0].find("a restarted run (restarts at t = "), std::string::npos) << b.warnings[0];
+  // The suite's solver writes and reads the missing state: no warning.
+  const bool own = b.settings.starts_with("impactCompressibleInterFoam");
+  if (own) {
+    EXPECT_TRUE(b.warnings.empty());
+  } else {
+    ASSERT_EQ(b.warnings.size(), 1u);
+    EXPECT_NE(b.warnings[0].find("a restarted run (restarts at t = "), std::string::npos) << b.warnings[0];
+  }
   // T: the start-time folder after 0/, holding both continuations' files
   std::string Tname;
   for (const auto& d :
@@ -251,8 +257,15 @@ TEST(FoamReader, RestartedRunJoinsItsFolders) {
       "step after, %.3g p_J at most after\n",
       before, T, first_after, after);
   EXPECT_EQ(before, 0.);
-  EXPECT_LT(first_after, 2e-3);
-  EXPECT_LT(after, 0.04);
+  if (own) {
+    // Round-off at the first step (1e-14 of p), until a cell's pos(alpha)
+    // in the pressure equation flips on it (step 33 of 37 here: 7e-5 p_J).
+    EXPECT_LT(first_after, 1e-12);
+    EXPECT_LT(after, 1e-3);
+  } else {
+    EXPECT_LT(first_after, 2e-3);
+    EXPECT_LT(after, 0.04);
+  }
   EXPECT_LT(largest_difference(a.water_volume, b.water_volume) /
                 (scene().geometry.h0 * scene().geometry.L),
             1e-4);

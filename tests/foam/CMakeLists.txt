@@ -23,6 +23,18 @@ foreach(_t coarse parallel failure ramp checks)
     LABELS foam ENVIRONMENT "${_foam_env}" TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endforeach()
 
+# The suite's own solver (foam_case/solvers/): Debian's compressibleInterFoam
+# bit for bit without cavitation, and a restart that repeats the straight
+# run. Skipped (77) where it was not built.
+foreach(_t solver_bitwise restart_exact)
+  add_test(NAME foam_${_t}
+    COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh foamDictionary --
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${_t}.sh ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(foam_${_t} PROPERTIES
+    LABELS foam ENVIRONMENT "${_foam_env}" TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endforeach()
+
 # The template's literal names against the case schema.
 add_executable(case_schema_test case_schema_test.cpp)
 target_link_libraries(case_schema_test PRIVATE impact::foam_settings GTest::gtest_main impact::warnings)

@@ -5,6 +5,9 @@
 # stage naming the last line it wrote. None leaves a COMPLETE marker.
 set -u
 root=$1 here=$2
+# The compressible solver Allrun runs: the suite's own where it was built
+app=compressibleInterFoam
+[ -x "${IMPACT_BUILD_DIR:-}/foam_case/solvers/impactCompressibleInterFoam" ] && app=impactCompressibleInterFoam
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -14,7 +17,7 @@ expect_stop() {  # name, pattern of the verdict, Allrun arguments...
     "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/$name" --end $end "$@" > "$tmp/$name.out" 2>&1
     local rc=$?
     local reached
-    reached=$(awk '/^Time = / { t = $3 } END { print t + 0 }' "$tmp/$name/log.compressibleInterFoam" 2>/dev/null)
+    reached=$(awk '/^Time = / { t = $3 } END { print t + 0 }' "$tmp/$name/log.$app" 2>/dev/null)
     if [ $rc -eq 0 ]; then echo "$name: Allrun exited 0"; fail=1
     elif ! grep -Eq "$pattern" "$tmp/$name.out"; then echo "$name: message does not match '$pattern'"; fail=1
     elif ! grep -Eq "$pattern" "$tmp/$name/log.checks"; then echo "$name: log.checks does not match '$pattern'"; fail=1
@@ -25,14 +28,14 @@ expect_stop() {  # name, pattern of the verdict, Allrun arguments...
 # The impact's field peak is about 1.1 p_J at the bed corner: a band of
 # 0.5 p_J is crossed within the first 3e-5 s. The watcher checks every 2 s,
 # so the solver must stop long before the end.
-expect_stop pressure 'log\.compressibleInterFoam:[0-9]+: ST [0-9.e+-]+ s: pressure [0-9.e+]+ Pa above the limit 7100000 Pa' \
+expect_stop pressure 'log\.'"$app"':[0-9]+: ST [0-9.e+-]+ s: pressure [0-9.e+]+ Pa above the limit 7100000 Pa' \
     --set checks.pressure_max=0.5
 # The flow Courant number is v0 dt/dx = 0.0021: a limit of 0.001 fails on the
 # first Courant line, before the time loop.
-expect_stop courant 'log\.compressibleInterFoam:[0-9]+: ST 0 s: Courant number 0\.00214[0-9]* above \[checks\] courant_max = 0\.001' \
+expect_stop courant 'log\.'"$app"':[0-9]+: ST 0 s: Courant number 0\.00214[0-9]* above \[checks\] courant_max = 0\.001' \
     --set checks.courant_max=0.001
 for name in pressure courant; do
-    reached=$(awk '/^Time = / { t = $3 } END { print t + 0 }' "$tmp/$name/log.compressibleInterFoam")
+    reached=$(awk '/^Time = / { t = $3 } END { print t + 0 }' "$tmp/$name/log.$app")
     awk -v t="$reached" -v e=$end 'BEGIN { exit !(t < 0.5 * e) }' ||
         { echo "$name: the solver ran on to ST $reached s"; fail=1; }
 done
@@ -41,14 +44,14 @@ done
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/killed" --end $end > "$tmp/killed.out" 2>&1 &
 allrun=$!
 for _ in $(seq 1 300); do
-    grep -q '^Time = ' "$tmp/killed/log.compressibleInterFoam" 2>/dev/null && break
+    grep -q '^Time = ' "$tmp/killed/log.$app" 2>/dev/null && break
     sleep 0.1
 done
-pkill -KILL -f "^compressibleInterFoam" || echo "killed: no solver found to kill"
+pkill -KILL -f "^$app" || echo "killed: no solver found to kill"
 wait $allrun
 rc=$?
 if [ $rc -eq 0 ]; then echo "killed: Allrun exited 0"; fail=1
-elif ! grep -Eq 'log\.compressibleInterFoam:[0-9]+: ST [0-9.e+-]+ s: the log stops before the end time' "$tmp/killed.out"; then
+elif ! grep -Eq 'log\.'"$app"':[0-9]+: ST [0-9.e+-]+ s: the log stops before the end time' "$tmp/killed.out"; then
     echo "killed: the message does not name the log's last line"; fail=1
 elif [ -e "$tmp/killed/COMPLETE" ]; then echo "killed: COMPLETE written"; fail=1
 else echo "killed: exit $rc: ok"; fi

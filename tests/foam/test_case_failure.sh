@@ -5,6 +5,9 @@
 # solver stops on (the run checks name the FATAL line of its log).
 set -u
 root=$1 here=$2
+# The compressible solver Allrun runs: the suite's own where it was built
+app=compressibleInterFoam
+[ -x "${IMPACT_BUILD_DIR:-}/foam_case/solvers/impactCompressibleInterFoam" ] && app=impactCompressibleInterFoam
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -26,9 +29,9 @@ expect_failure broken-dict log.blockMesh \
     "$tmp/template/Allrun" "$here/coarse.toml" --out "$tmp/broken-dict" --end 1e-4
 cp -r "$root/foam_case" "$tmp/template2"
 sed -i 's/div(rhoPhi,U) .*/div(rhoPhi,U)   Gauss noSuchScheme;/' "$tmp/template2/system/fvSchemes"
-expect_failure broken-scheme log.compressibleInterFoam \
+expect_failure broken-scheme log.$app \
     "$tmp/template2/Allrun" "$here/coarse.toml" --out "$tmp/broken-scheme" --end 1e-4
 # ... and the run checks name the error's line in the log
-grep -Eq 'log\.compressibleInterFoam:[0-9]+: ST [0-9.e+-]+ s: the solver stopped with an error: --> FOAM FATAL' \
+grep -Eq 'log\.'"$app"':[0-9]+: ST [0-9.e+-]+ s: the solver stopped with an error: --> FOAM FATAL' \
     "$tmp/broken-scheme.out" || { echo "broken-scheme: the FATAL error's log line is not named"; fail=1; }
 exit $fail

@@ -20,13 +20,20 @@
     - before the pressure equation (after the thermo's update) the water's
       density and compressibility are set from the branch where p < p_v, so
       the pressure equation solves continuity with the branch's psi;
-    - the pressure equation runs unclipped (pMin far below any pressure),
-      and its density update, rho += psi dp, is continuity's density;
-    - after it, in each water cell (alpha >= 0.5) that is on the branch or
-      was at the start of the step, the pressure is the branch's inverse of
-      that density: the density stays what continuity made it (no mass is
-      created or lost) and the pressure follows it. Air cells (alpha < 0.5)
-      keep the case's floor pMin, as Debian's solver does.
+    - the pressure equation runs unclipped in the water's cells, and its
+      density update, rho += psi dp, is continuity's density;
+    - after it, in each water cell (alpha >= alphaWater) that is on the
+      branch or was at the start of the step, the pressure is the branch's
+      inverse of that density: the density stays what continuity made it
+      and the pressure follows it. The other cells, the interface's and the
+      air's, keep the case's floor pMin inside the pressure equation, as
+      Debian's solver does in every cell.
+    alphaWater is 0.99: on the coarse impact to 10 ms the branch in the
+    interface's cells as well (alphaWater 0.5) lost 22 % of the water and
+    0.01 failed, since the alpha equation takes the phases' compressibility
+    source dgdt one step late, and a water phase a million times softer
+    than the liquid makes that lag large; at 0.99 the water mass changed by
+    -0.31 %, against +1.25 % for the clipped solver.
     The clipped solver instead holds rho at rho(pMin) while the flux keeps
     the expansion: water is created in every clipped cell.
 
@@ -48,12 +55,15 @@ class cavitation
 {
     bool on_ = false;
     scalar pVapour_ = 0;
-    scalar alphaWater_ = 0.5;   // a cell is the water's at alpha.water >= this
+    scalar alphaWater_ = 0.99;  // a cell is the water's at alpha.water >= this
     scalar pFloor_ = 1;         // the lowest pressure of a water cell [Pa]
     scalarField psiLiquid_;     // the liquid's compressibility, this step
     scalarField rhoSat_;        // the liquid's density at pVapour, this step
     boolList branch_;           // on the branch at the start of the step
     label cells_ = 0;           // water cells on the branch after the step
+    label floored_ = 0;         // of them, cells at pFloor
+    scalar rhoMin_ = GREAT;     // the lowest water density there
+    autoPtr<volScalarField> floor_;  // the pressure equation's floor, per cell
 
 public:
     explicit cavitation(const fvMesh& mesh)
@@ -74,7 +84,7 @@ public:
         {
             on_ = true;
             pVapour_ = readScalar(dict.lookup("pVapour"));
-            alphaWater_ = dict.lookupOrDefault<scalar>("alphaWater", 0.5);
+            alphaWater_ = dict.lookupOrDefault<scalar>("alphaWater", 0.99);
             pFloor_ = dict.lookupOrDefault<scalar>("pFloor", 1.0);
             if (pVapour_ <= 0 || pFloor_ <= 0 || pFloor_ >= pVapour_)
             {
@@ -88,6 +98,15 @@ public:
                     << "alphaWater " << alphaWater_
                     << ": expected 0 < alphaWater <= 1" << exit(FatalIOError);
             }
+            floor_.reset
+            (
+                new volScalarField
+                (
+                    IOobject("pFloorCavitation", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+                    mesh,
+                    dimensionedScalar("pFloor", dimPressure, pFloor_)
+                )
+            );
             psiLiquid_.setSize(mesh.nCells(), 0);
             rhoSat_.setSize(mesh.nCells(), 0);
             branch_.setSize(mesh.nCells(), false);
@@ -104,13 +123,31 @@ public:
 
     bool on() const { return on_; }
     label cells() const { return cells_; }
+    label floored() const { return floored_; }
+    scalar rhoMin() const { return rhoMin_; }
+
+    // The floor the pressure equation clips p at (its pMin): the case's
+    // pMin in the air's cells, none in the water's (their pressure comes from
+    // their density, after the equation), pFloor on the boundary.
+    const volScalarField& floor() const { return floor_(); }
 
     // After the thermo's update, which left the liquid's rho and psi at p in
-    // every cell: keep those for the step, and put the branch's rho and psi
-    // where p < pVapour.
-    void correctThermo(const volScalarField& p, rhoThermo& water)
+    // every cell: keep those for the step, put the branch's rho and psi
+    // where p < pVapour, and the pressure equation's floor per cell.
+    void correctThermo
+    (
+        const volScalarField& p,
+        const volScalarField& alpha1,
+        const scalar pMinAir,
+        rhoThermo& water
+    )
     {
         if (!on_) return;
+        scalarField& f = floor_->primitiveFieldRef();
+        forAll(f, i)
+        {
+            f[i] = alpha1[i] < alphaWater_ ? pMinAir : -GREAT;
+        }
         scalarField& rho = water.rho().primitiveFieldRef();
         scalarField& psi =
             const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
@@ -140,8 +177,7 @@ public:
         const volScalarField& rho,
         const volScalarField& gh,
         const volScalarField& alpha1,
-        rhoThermo& water,
-        const scalar pMinAir
+        rhoThermo& water
     )
     {
         if (!on_) return;
@@ -150,12 +186,13 @@ public:
             const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
         scalarField& pc = p.primitiveFieldRef();
         cells_ = 0;
+        floored_ = 0;
+        rhoMin_ = GREAT;
         forAll(pc, i)
         {
             if (alpha1[i] < alphaWater_)
             {
-                pc[i] = max(pc[i], pMinAir);
-                continue;
+                continue;   // floored at pMinAir in the pressure equation
             }
             if (pc[i] >= pVapour_ && !branch_[i] && rho1[i] >= rhoSat_[i])
             {
@@ -163,8 +200,14 @@ public:
             }
             if (rho1[i] < rhoSat_[i])
             {
-                pc[i] = max(pVapour_*rho1[i]/rhoSat_[i], pFloor_);
+                pc[i] = pVapour_*rho1[i]/rhoSat_[i];
+                if (pc[i] < pFloor_)
+                {
+                    pc[i] = pFloor_;
+                    ++floored_;
+                }
                 psi1[i] = rhoSat_[i]/pVapour_;
+                rhoMin_ = min(rhoMin_, rho1[i]);
                 ++cells_;
             }
             else

@@ -58,12 +58,8 @@ int main(int argc, char *argv[])
 
     impact::cavitation cavitation(mesh);
     // The case's pMin floors the air; the water's pressure comes from its
-    // density (cavitation.H), so the pressure equation runs unclipped.
+    // density (cavitation.H).
     const scalar pMinAir = pMin.value();
-    if (cavitation.on())
-    {
-        pMin.value() = -GREAT;
-    }
 
     if
     (
@@ -119,15 +115,24 @@ int main(int argc, char *argv[])
             #include "UEqn.H"
             volScalarField divUp("divUp", fvc::div(fvc::absolute(phi, U), p));
             #include "TEqn.H"
-            cavitation.correctThermo(p, mixture.thermo1());
+            cavitation.correctThermo(p, alpha1, pMinAir, mixture.thermo1());
 
             while (pimple.correct())
             {
-                #include "pEqn.H"
-                cavitation.correctPressure
-                (
-                    p, p_rgh, rho, gh, alpha1, mixture.thermo1(), pMinAir
-                );
+                if (cavitation.on())
+                {
+                    // pEqn.H's floor pMin, per cell (it shadows the scalar)
+                    const volScalarField& pMin = cavitation.floor();
+                    #include "pEqn.H"
+                    cavitation.correctPressure
+                    (
+                        p, p_rgh, rho, gh, alpha1, mixture.thermo1()
+                    );
+                }
+                else
+                {
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())
@@ -140,7 +145,10 @@ int main(int argc, char *argv[])
         {
             Info<< "Cavitation: "
                 << returnReduce(cavitation.cells(), sumOp<label>())
-                << " water cells below pVapour" << endl;
+                << " water cells below pVapour, "
+                << returnReduce(cavitation.floored(), sumOp<label>())
+                << " at pFloor, lowest density "
+                << returnReduce(cavitation.rhoMin(), minOp<scalar>()) << endl;
         }
 
         runTime.write();
