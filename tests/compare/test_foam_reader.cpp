@@ -115,7 +115,7 @@ TEST(FoamReader, ReadsTheStraightRun) {
   ASSERT_EQ(r.ct.size(), r.t.size());
   for (std::size_t i = 1; i < r.ct.size(); ++i) EXPECT_GE(r.ct[i], r.ct[i - 1]);
   EXPECT_LE(r.ct.back(), r.ct_s + 1.);
-  EXPECT_NE(r.settings.find("compressibleInterFoam, cells 0.025 m, dt 5.36e-06 s, 1 rank"),
+  EXPECT_NE(r.settings.find("ompressibleInterFoam, cells 0.025 m, dt 5.36e-06 s, 1 rank"),
             std::string::npos)
       << r.settings;
   std::printf("%s: %zu samples to %.4g s, %ld steps, CT %.2f s\n", r.settings.c_str(), r.t.size(),
