@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -339,11 +340,20 @@ Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
 
 /// The y of each probe location of a probes file's header: "# Probe k (x y z)"
 /// for k = 0, 1, ...; checks that every row holds t and one value per probe.
+/// A probe coordinate of a header to 10 significant digits: the case writes
+/// at 17 (so that a restart starts from the exact state), which shows the
+/// mesh's rounding of the location (0.012500000000000002 for 0.0125).
+double header_coordinate(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return std::strtod(b, nullptr);
+}
+
 std::vector<double> probe_heights(const Table& t) {
   std::vector<double> ys;
   for (const auto& c : t.comments)
     if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(ys.size()) && number(c[3]))
-      ys.push_back(*number(c[3]));
+      ys.push_back(header_coordinate(*number(c[3])));
   if (ys.empty()) throw ReadError(t.file + ": no probe locations in the header");
   check_width(t, 1 + ys.size());
   return ys;
@@ -355,7 +365,7 @@ std::vector<std::pair<double, double>> probe_points(const Table& t) {
   std::vector<std::pair<double, double>> xy;
   for (const auto& c : t.comments)
     if (c.size() == 5 && c[0] == "Probe" && c[1] == std::to_string(xy.size()) && number(c[2]) && number(c[3]))
-      xy.emplace_back(*number(c[2]), *number(c[3]));
+      xy.emplace_back(header_coordinate(*number(c[2])), header_coordinate(*number(c[3])));
   if (xy.empty()) throw ReadError(t.file + ": no probe locations in the header");
   check_width(t, 1 + xy.size());
   return xy;
