@@ -338,8 +338,6 @@ Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
   return s;
 }
 
-/// The y of each probe location of a probes file's header: "# Probe k (x y z)"
-/// for k = 0, 1, ...; checks that every row holds t and one value per probe.
 /// A probe coordinate of a header to 10 significant digits: the case writes
 /// at 17 (so that a restart starts from the exact state), which shows the
 /// mesh's rounding of the location (0.012500000000000002 for 0.0125).
@@ -349,6 +347,8 @@ double header_coordinate(double v) {
   return std::strtod(b, nullptr);
 }
 
+/// The y of each probe location of a probes file's header: "# Probe k (x y z)"
+/// for k = 0, 1, ...; checks that every row holds t and one value per probe.
 std::vector<double> probe_heights(const Table& t) {
   std::vector<double> ys;
   for (const auto& c : t.comments)

@@ -5,9 +5,7 @@
 # stage naming the last line it wrote. None leaves a COMPLETE marker.
 set -u
 root=$1 here=$2
-# The compressible solver Allrun runs: the suite's own where it was built
-app=compressibleInterFoam
-[ -x "${IMPACT_BUILD_DIR:-}/foam_case/solvers/impactCompressibleInterFoam" ] && app=impactCompressibleInterFoam
+. "$here/suite_solver.sh"  # app: the compressible solver Allrun runs
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0

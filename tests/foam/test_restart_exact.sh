@@ -9,14 +9,11 @@
 # Skipped (77) where the suite's solver was not built.
 set -eu
 root=$1 here=$2
-solver=${IMPACT_BUILD_DIR:?}/foam_case/solvers/impactCompressibleInterFoam
-[ -x "$solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
-# The OpenFOAM environment for the applications run here (Allrun sets its own)
-set +u
-. /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true  # its status means nothing
-set -u
+. "$here/suite_solver.sh"
+[ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
+foam_env
 tmp=$(mktemp -d)
-[ -n "${KEEP_TMP:-}" ] || trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp"' EXIT
 set_args=(--set physics.pressure_floor=true)
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/straight" --end 1.6e-4 "${set_args[@]}" > "$tmp/log.straight"
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/restart" --end 1e-4 "${set_args[@]}" > "$tmp/log.first"
@@ -27,7 +24,7 @@ cd "$tmp/restart"
 # digits: deltaT among them)
 sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         $end;/; s/^writeInterval .*/writeInterval   $steps;/" system/controlDict
 grep -q "^endTime         $end;" system/controlDict || { echo "cannot set endTime in system/controlDict"; exit 1; }
-"$solver" > log.restart 2>&1 || { tail -n 20 log.restart; exit 1; }
+"$suite_solver" > log.restart 2>&1 || { tail -n 20 log.restart; exit 1; }
 grep -q "^Restart: dgdt" log.restart || { echo "the restart did not read its state"; exit 1; }
 last() { ls -d "$1"/[0-9]* | awk -F/ '{ print $NF }' | sort -g | tail -n 1; }
 tA=$(last "$tmp/straight") tB=$(last "$tmp/restart")

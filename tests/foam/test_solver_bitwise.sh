@@ -6,14 +6,11 @@
 # byte-identical function-object files. Skipped (77) where the suite's solver was not built.
 set -eu
 root=$1 here=$2
-solver=${IMPACT_BUILD_DIR:?}/foam_case/solvers/impactCompressibleInterFoam
-[ -x "$solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
-# The OpenFOAM environment for the applications run here (Allrun sets its own)
-set +u
-. /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true  # its status means nothing
-set -u
+. "$here/suite_solver.sh"
+[ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
+foam_env
 tmp=$(mktemp -d)
-trap "rm -rf \"$tmp\"" EXIT
+trap 'rm -rf "$tmp"' EXIT
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/own" --end 2e-4 > "$tmp/log.own"
 grep -q "^application *impactCompressibleInterFoam;" "$tmp/own/system/controlDict" ||
     { echo "Allrun did not run the suite's solver"; exit 1; }

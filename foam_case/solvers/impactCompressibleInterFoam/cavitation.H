@@ -164,12 +164,11 @@ public:
         }
     }
 
-    // After a pressure corrector (run with no floor): in the water cells on
-    // the branch, or on it at the start of the step, the pressure of the
-    // density continuity gave (the thermo's rho, left as it is); the air
-    // cells floored at pMinAir; the water's psi of the branch each cell is
-    // now on, for the next corrector; p_rgh from p, and p's boundary values
-    // from p_rgh's.
+    // After a pressure corrector (run with floor() as its pMin): in the
+    // water cells on the branch, or on it at the start of the step, the
+    // pressure of the density continuity gave (the thermo's rho, left as it
+    // is) and the water's psi of the branch each cell is now on, for the
+    // next corrector; p_rgh from p, and p's boundary values from p_rgh's.
     void correctPressure
     (
         volScalarField& p,

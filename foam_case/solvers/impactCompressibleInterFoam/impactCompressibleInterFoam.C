@@ -70,8 +70,7 @@ int main(int argc, char *argv[])
     )
     {
         // The old times the first step's ddt terms take, as the straight
-        // run holds them at this time.
-        rho = alpha1*rho1 + alpha2*rho2;
+        // run holds them at this time (rho was read from its own file).
         U.oldTime(); phi.oldTime(); p_rgh.oldTime(); p.oldTime(); T.oldTime();
         alpha1.oldTime(); alpha2.oldTime(); rho.oldTime(); K.oldTime();
         mixture.thermo1().rho().oldTime(); mixture.thermo2().rho().oldTime();

@@ -1,0 +1,16 @@
+# Sourced by the OpenFOAM case tests. Sets app, the compressible application
+# Allrun runs (the suite's impactCompressibleInterFoam where the build made
+# it, else Debian's compressibleInterFoam), and suite_solver, the path of the
+# suite's solver (empty where it was not built). foam_env sources OpenFOAM's
+# environment for the applications a test runs itself (Allrun sets its own).
+suite_solver=${IMPACT_BUILD_DIR:-}/foam_case/solvers/impactCompressibleInterFoam
+if [ -x "$suite_solver" ]; then
+    app=impactCompressibleInterFoam
+else
+    suite_solver="" app=compressibleInterFoam
+fi
+foam_env() {
+    set +u
+    . /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true  # its status means nothing
+    set -u
+}
