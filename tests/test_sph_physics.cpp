@@ -490,3 +490,26 @@ TEST(Inflow, UniformStreamStaysUniformAndBringsItsMass) {
   // One new buffer particle for each that entered: the buffer keeps its size.
   EXPECT_EQ(S.particles().size(), n0 + static_cast<std::size_t>(S.inflow().particles));
 }
+
+// The run-up two spacings thick ignores a film one particle thick on the
+// wall and spray in the next band alone; the highest wet point does not.
+TEST(Observables, RunupTwoThickIgnoresAFilmOneParticleThick) {
+  const double d0 = 0.01, L = 1.0, rho0 = 1000.;
+  Particles P;
+  auto fluid = [&](double x, double y) { P.add(Kind::fluid, x, y, 0., 0., rho0, rho0 * d0 * d0); };
+  for (int i = 0; i < 100; ++i)  // a layer 0.30 m deep over the whole length
+    for (int j = 0; j < 30; ++j) fluid((i + 0.5) * d0, (j + 0.5) * d0);
+  for (int j = 30; j < 60; ++j) fluid(L - 0.5 * d0, (j + 0.5) * d0);    // a film on the wall to 0.60 m
+  for (int j = 70; j < 75; ++j) fluid(L - 1.5 * d0, (j + 0.5) * d0);    // spray in the next band alone
+  P.add(Kind::wall, L + 0.5 * d0, 0.905, 0., 0., rho0, rho0 * d0 * d0);  // the wall is not water
+  EXPECT_NEAR(runup(P, L, d0), 0.60, 1e-12);
+  std::vector<std::uint8_t> rows;
+  EXPECT_NEAR(runup_thick(P, L, d0, rows), 0.30, 1e-12);
+  // the film thickened to two particles to 0.45 m: the thick run-up follows it
+  for (int j = 30; j < 45; ++j) fluid(L - 1.5 * d0, (j + 0.5) * d0);
+  EXPECT_NEAR(runup_thick(P, L, d0, rows), 0.45, 1e-12);
+  // a dry wall
+  Particles dry;
+  dry.add(Kind::fluid, 0.5, 0.005, 0., 0., rho0, rho0 * d0 * d0);
+  EXPECT_EQ(runup_thick(dry, L, d0, rows), 0.);
+}

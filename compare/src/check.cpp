@@ -311,6 +311,8 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         char d[128];
         std::snprintf(d, sizeof d, "run-up at t = %g s: |sph - foam| / foam", c.number(r, "t"));
         record(fmt_row(dir, "runup.csv", d), rel(c.number(r, "sph_m"), c.number(r, "foam_m")), lim);
+        std::snprintf(d, sizeof d, "run-up two thick at t = %g s: |sph - foam| / foam", c.number(r, "t"));
+        record(fmt_row(dir, "runup.csv", d), rel(c.number(r, "sph_thick_m"), c.number(r, "foam_thick_m")), lim);
       } else if (k == "mean") {
         const Csv c = read_csv(dir / "short_term.csv");
         std::map<double, std::pair<double, double>> m;  // st -> (sph, foam)

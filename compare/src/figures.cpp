@@ -212,11 +212,11 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
   auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
   for (const Record* r : in.runs()) {
     std::ostringstream d;
-    d << "# t[s] wall force [kN/m], run-up [m], depth at the gauges [m]\n";
+    d << "# t[s] wall force [kN/m], run-up [m], depth at the gauges [m], run-up two thick [m]\n";
     for (std::size_t i = 0; i < r->t.size(); ++i) {
       d << g(r->t[i]) << " " << v(r->wall_force[i] / 1e3) << " " << v(i < r->runup.size() ? r->runup[i] : NAN);
       for (const auto& gd : r->gauge_depth) d << " " << v(gd[i]);
-      d << "\n";
+      d << " " << v(i < r->runup_thick.size() ? r->runup_thick[i] : NAN) << "\n";
     }
     write_file(data / ("long_term_" + r->solver + ".dat"), d.str());
   }
@@ -239,6 +239,9 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
       const Record* r = in.runs()[k];
       gp << (k ? ", " : "") << "'data/long_term_" << r->solver << ".dat' u 1:3 w l lw 2 lc rgb '" << solver_colour(r->solver)
          << "' t '" << short_name(r->solver) << "'";
+      if (!r->runup_thick.empty())
+        gp << ", 'data/long_term_" << r->solver << ".dat' u 1:" << 4 + r->gauge_depth.size() << " w l lw 1 dt 2 lc rgb '"
+           << solver_colour(r->solver) << "' t '" << short_name(r->solver) << ", two thick'";
     }
     if (depths) {
       gp << "\nset xlabel 't [s]'\nset ylabel 'water depth [m]'\nplot ";
@@ -407,7 +410,8 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
   const auto& S = t.short_series;
   if (t_end > 10. * tA && !S.t.empty()) {
     std::ostringstream d;
-    d << "# t[ms] wall force SPH, OpenFOAM [kN/m]; run-up SPH, OpenFOAM [m]; area at the floor SPH, OpenFOAM [m2/m]\n";
+    d << "# t[ms] wall force SPH, OpenFOAM [kN/m]; run-up SPH, OpenFOAM [m]; area at the floor SPH, OpenFOAM [m2/m]; "
+         "run-up two thick SPH, OpenFOAM [m]\n";
     auto v = [](double x) { return std::isfinite(x) ? g(x) : std::string("NaN"); };
     const Record* sph = in.sph ? &*in.sph : nullptr;
     const Record* foam = in.foam ? &*in.foam : nullptr;
@@ -416,7 +420,8 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
         return r && r->t.size() > 1 && S.t[i] <= r->t.back() ? at(r->t, r->wall_force, S.t[i]) / 1e3 : NAN;
       };
       d << g(1e3 * S.t[i]) << " " << v(force(sph)) << " " << v(force(foam)) << " " << v(S.sph_runup[i]) << " "
-        << v(S.foam_runup[i]) << " " << v(S.sph_area[i]) << " " << v(S.foam_area[i]) << "\n";
+        << v(S.foam_runup[i]) << " " << v(S.sph_area[i]) << " " << v(S.foam_area[i]) << " " << v(S.sph_runup_thick[i])
+        << " " << v(S.foam_runup_thick[i]) << "\n";
     }
     write_file(data / "short_term.dat", d.str());
     std::ostringstream gp;
@@ -425,7 +430,9 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
        << "set ylabel 'wall force [kN/m]'\nplot 'data/short_term.dat' u 1:2 w l lw 2 lc rgb '" << solver_colour("sph")
        << "' t 'SPH', '' u 1:3 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
        << "set ylabel 'run-up on the wall [m]'\nplot 'data/short_term.dat' u 1:4 w l lw 2 lc rgb '" << solver_colour("sph")
-       << "' t 'SPH', '' u 1:5 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
+       << "' t 'SPH', '' u 1:5 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM', '' u 1:8 w l lw 1 dt 2 lc rgb '"
+       << solver_colour("sph") << "' t 'SPH, two thick', '' u 1:9 w l lw 1 dt 2 lc rgb '" << solver_colour("foam")
+       << "' t 'OpenFOAM, two thick'\n"
        << "set xlabel 't [ms]'\nset ylabel 'water at the floor [m2/m]'\nplot 'data/short_term.dat' u 1:6 w l lw 2 lc rgb '"
        << solver_colour("sph") << "' t 'SPH', '' u 1:7 w l lw 2 lc rgb '" << solver_colour("foam") << "' t 'OpenFOAM'\n"
        << "unset multiplot\n";

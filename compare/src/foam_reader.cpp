@@ -508,7 +508,7 @@ Record read_foam(const fs::path& case_dir) {
   // Run-up (cases written with the wall column: interFoam ones, and
   // compressibleInterFoam ones whose caseSettings holds fieldEvery) and the
   // water at the cavitation floor (compressibleInterFoam).
-  std::vector<std::vector<double>> column;
+  std::vector<std::vector<double>> column, next_column;
   std::vector<double> column_y, column_top;
   std::vector<std::pair<double, double>> floor_area;  // (t, area)
   if (inco || cs.contains(schema::key::fieldEvery)) {
@@ -529,6 +529,19 @@ Record read_foam(const fs::path& case_dir) {
       if (j + 1 >= edges.size())
         throw ReadError((pp / schema::wall_column.name).string() + ": a probe outside the mesh's column");
       column_top.push_back(edges[j + 1]);
+    }
+    // the next column out (cases written before it lack it)
+    if (fs::is_directory(pp / schema::wall_next_column.name)) {
+      next_column = series(
+          pp, schema::wall_next_column.name, schema::wall_next_column.file,
+          [&](const Table& t) {
+            if (probe_heights(t) != column_y)
+              throw ReadError(t.file + ": other heights than the wall's column (" +
+                              std::string(schema::wall_column.name) + ")");
+            return all_columns(column_y.size());
+          },
+          tol);
+      check_covers(next_column, (pp / schema::wall_next_column.name).string(), interval, dt, end_gap, end);
     }
   }
   if (!inco && cs.contains(schema::key::fieldEvery)) {
@@ -612,6 +625,14 @@ Record read_foam(const fs::path& case_dir) {
       for (std::size_t k = 0; k < column_y.size(); ++k)
         if (alpha[1 + k] >= 0.5) top = std::max(top, column_top[k]);
       r.runup.push_back(top);
+      if (!next_column.empty()) {
+        // the same where the next column out is water too: two cells thick
+        const auto& next = nearest(next_column, t, dt, (pp / schema::wall_next_column.name).string());
+        double thick = 0.;
+        for (std::size_t k = 0; k < column_y.size(); ++k)
+          if (alpha[1 + k] >= 0.5 && next[1 + k] >= 0.5) thick = std::max(thick, column_top[k]);
+        r.runup_thick.push_back(thick);
+      }
     }
     if (!gauges.empty()) {
       const auto& alpha = nearest(gauges, t, dt, (pp / schema::water_gauges.name).string());

@@ -55,6 +55,7 @@ Record read_sph(const std::filesystem::path& file) {
     r.e_removed = optional_series(se::e_removed);
     r.mach = optional_series(se::mach);
     r.drho_max = optional_series(se::drho_max);
+    r.runup_thick = optional_series(se::runup_thick);
     if (h5::has_attr(root, a::warnings)) {
       const std::string w = h5::read_attr_string(root, a::warnings);
       for (std::size_t b = 0, e; b < w.size(); b = e + 1) {

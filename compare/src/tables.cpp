@@ -117,6 +117,8 @@ ShortTermSeries wall_series(const Inputs& in) {
   const Record* foam = in.foam ? &*in.foam : nullptr;
   S.sph_runup = resampled(sph, sph ? sph->runup : std::vector<double>{}, S.t);
   S.foam_runup = resampled(foam, foam ? foam->runup : std::vector<double>{}, S.t);
+  S.sph_runup_thick = resampled(sph, sph ? sph->runup_thick : std::vector<double>{}, S.t);
+  S.foam_runup_thick = resampled(foam, foam ? foam->runup_thick : std::vector<double>{}, S.t);
   S.sph_area = resampled(sph, sph ? sph->area_at_floor : std::vector<double>{}, S.t);
   S.foam_area = resampled(foam, foam ? foam->area_at_floor : std::vector<double>{}, S.t);
   return S;
@@ -443,16 +445,21 @@ std::string markdown(const Inputs& in, const Tables& T) {
       return std::array<double, 3>{last, peak, t_peak};
     };
     o << "## Run-up and cavitation (runup.csv, cavitation.csv)\n\n"
-         "| solver | run-up at the end [m] | highest run-up [m] | largest area at the floor [m2/m] | at t [s] |\n"
-         "|---|---|---|---|---|\n";
-    for (const auto& [name, ru, ar] : {std::tuple{"SPH", &S.sph_runup, &S.sph_area},
-                                       std::tuple{"OpenFOAM", &S.foam_runup, &S.foam_area}}) {
-      const auto a = last_and_peak(*ru), b = last_and_peak(*ar);
+         "| solver | run-up at the end [m] | highest run-up [m] | two thick at the end [m] | highest two thick [m] | "
+         "largest area at the floor [m2/m] | at t [s] |\n"
+         "|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, ru, rt, ar] : {std::tuple{"SPH", &S.sph_runup, &S.sph_runup_thick, &S.sph_area},
+                                           std::tuple{"OpenFOAM", &S.foam_runup, &S.foam_runup_thick, &S.foam_area}}) {
+      const auto a = last_and_peak(*ru), th = last_and_peak(*rt), b = last_and_peak(*ar);
       if (!std::isfinite(a[0]) && !std::isfinite(b[0])) continue;
-      o << "| " << name << " | " << g4(a[0]) << " | " << g4(a[1]) << " | " << g4(b[1]) << " | " << g4(b[2]) << " |\n";
+      o << "| " << name << " | " << g4(a[0]) << " | " << g4(a[1]) << " | " << g4(th[0]) << " | " << g4(th[1]) << " | "
+        << g4(b[1]) << " | " << g4(b[2]) << " |\n";
     }
     o << "\nRun-up: the highest wet point on the wall face (SPH: fluid within d0 of it; OpenFOAM: "
-         "alpha.water >= 0.5 in the wall's column of cells). Area at the floor: water at p <= p_vapour - p_atm.\n\n";
+         "alpha.water >= 0.5 in the wall's column of cells). Two thick: the top of the highest water that is at "
+         "least two particle spacings (SPH: fluid within d0 of the wall and in the next d0, in one row d0 high) "
+         "or two cells (OpenFOAM: alpha.water >= 0.5 in the wall's cell and the next one out) thick, so a film "
+         "of one particle or one cell does not count. Area at the floor: water at p <= p_vapour - p_atm.\n\n";
   }
 
   return o.str();
@@ -630,10 +637,11 @@ void write_acoustic_tables(const Tables& T, const std::filesystem::path& dir) {
 
   const auto& S = T.short_series;
   std::ostringstream rc, cv;
-  rc << "t,sph_m,foam_m\n";
+  rc << "t,sph_m,foam_m,sph_thick_m,foam_thick_m\n";
   cv << "t,sph_m2,foam_m2\n";
   for (std::size_t i = 0; i < S.t.size(); ++i) {
-    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "\n";
+    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "," << num(S.sph_runup_thick[i])
+       << "," << num(S.foam_runup_thick[i]) << "\n";
     cv << num(S.t[i]) << "," << num(S.sph_area[i]) << "," << num(S.foam_area[i]) << "\n";
   }
   write_file(dir / "runup.csv", rc.str());
@@ -654,9 +662,10 @@ void write_long_term_tables(const Inputs& in, const Tables& T, const std::filesy
 
   const auto& S = T.short_series;
   std::ostringstream rc;
-  rc << "t,sph_m,foam_m\n";
+  rc << "t,sph_m,foam_m,sph_thick_m,foam_thick_m\n";
   for (std::size_t i = 0; i < S.t.size(); ++i)
-    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "\n";
+    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "," << num(S.sph_runup_thick[i])
+       << "," << num(S.foam_runup_thick[i]) << "\n";
   write_file(dir / "runup.csv", rc.str());
 
   if (const auto& E = T.energy) {

@@ -50,17 +50,21 @@ inline constexpr FunctionObject water_volume{"waterVolume", "volFieldValue.dat"}
 inline constexpr FunctionObject water_mass{"waterMass", "volFieldValue.dat"};          ///< rho alpha integral
 inline constexpr FunctionObject wall_force{"wallForce", "force.dat"};                  ///< pressure force on the wall
 inline constexpr FunctionObject wall_column{"wallColumn", "alpha.water"};  ///< alpha.water in every wall cell
+/// alpha.water in every cell of the next column out (with wall_column: the
+/// run-up of the water at least two cells thick)
+inline constexpr FunctionObject wall_next_column{"wallNextColumn", "alpha.water"};
 /// writeObjects of p and alpha.water into the time folders (no postProcessing file)
 inline constexpr FunctionObject floor_fields{"floorFields", ""};
 /// alpha.water in every cell of the column at each gauge x (interFoam cases)
 inline constexpr FunctionObject water_gauges{"waterGauges", "alpha.water"};
 /// The functions of system/sampling (compressibleInterFoam), all of them.
 inline constexpr FunctionObject sampling[] = {wall_probes, cell_probes, pressure_min_max, water_volume,
-                                              water_mass,  wall_force,  wall_column,      floor_fields};
+                                              water_mass,  wall_force,  wall_column,      wall_next_column,
+                                              floor_fields};
 /// The functions of incompressible/system/sampling (interFoam), all of them.
 inline constexpr FunctionObject sampling_incompressible[] = {wall_probes,  cell_probes, pressure_min_max,
                                                              water_volume, wall_force,  wall_column,
-                                                             water_gauges};
+                                                             wall_next_column, water_gauges};
 
 /// The suite's own compressible solver (foam_case/solvers/): Allrun runs it
 /// in place of compressible_solver where the build made it.

@@ -284,6 +284,10 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   for (int j = 0; j < c.ny; ++j)
     o << "    (" << num(g.L - 0.5 * c.dx) << " " << num((j + 0.5) * c.dx) << " " << num(c.z_mid) << ")\n";
   o << ");\n";
+  o << "wallNextColumnLocations // the same in the next column out (run-up of the water two cells thick)\n(\n";
+  for (int j = 0; j < c.ny; ++j)
+    o << "    (" << num(g.L - 1.5 * c.dx) << " " << num((j + 0.5) * c.dx) << " " << num(c.z_mid) << ")\n";
+  o << ");\n";
   put(schema::key::fieldEvery, std::to_string(c.field_every), "steps between writes of p and alpha.water (area at the floor)");
   o << "cellProbeLocations  // in the water next to the wall (probes)\n(\n";
   for (double y : s.probes.heights) o << "    (" << num(x_in) << " " << num(y) << " " << num(c.z_mid) << ")\n";
@@ -376,7 +380,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   o << "\n// Probes: the first wall probe is the bed probe\n";
   put("probeInterval", num(s.probes.interval), "scene's sampling interval [s]");
   d.list("probeHeights", s.probes.heights, "");
-  std::vector<std::pair<double, double>> wall, column, inside, gauges;
+  std::vector<std::pair<double, double>> wall, column, next_column, inside, gauges;
   const double x_in = g.L - std::max(s.probes.x_offset, 0.5 * c.dx);
   for (double y : s.probes.heights) {
     wall.emplace_back(g.L, y);
@@ -384,10 +388,13 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   }
   auto centre = [&c](int j) { return 0.5 * (c.y_edges[j] + c.y_edges[j + 1]); };
   for (int j = 0; j < c.ny; ++j) column.emplace_back(g.L - 0.5 * c.dx, centre(j));
+  for (int j = 0; j < c.ny; ++j) next_column.emplace_back(g.L - 1.5 * c.dx, centre(j));
   for (double x : c.gauge_x)
     for (int j = 0; j < c.ny; ++j) gauges.emplace_back(x, centre(j));
   d.points("wallProbeLocations", "on the wall face (patchProbes)", wall, c.z_mid);
   d.points("wallColumnLocations", "the centres of the wall's column of cells (run-up)", column, c.z_mid);
+  d.points("wallNextColumnLocations", "the same in the next column out (run-up of the water two cells thick)",
+           next_column, c.z_mid);
   d.points("cellProbeLocations", "in the water next to the wall (probes)", inside, c.z_mid);
   d.list(schema::key::gaugeX, s.probes.gauges, "[probes] gauges: water depth = integral of alpha.water dy [m]");
   d.list("gaugeCellX", c.gauge_x, "the centre of the column of cells each gauge reads [m]");

@@ -65,6 +65,26 @@ Real runup(const Particles& P, Real L, Real band) {
   return top;
 }
 
+Real runup_thick(const Particles& P, Real L, Real d0, std::vector<std::uint8_t>& rows) {
+  // Each row's two bits: fluid in the wall's band (1), in the next one (2).
+  const auto n = static_cast<std::ptrdiff_t>(P.size());
+  Real top = 0.;
+#pragma omp parallel for schedule(static) reduction(max : top)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] == Kind::fluid && P.x[i] >= L - 2. * d0 && P.y[i] >= 0.) top = std::max(top, P.y[i]);
+  }
+  const auto nrows = static_cast<std::size_t>(top / d0) + 1;
+  if (rows.size() < nrows) rows.resize(nrows);
+  std::fill(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(nrows), std::uint8_t{0});
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid || P.x[i] < L - 2. * d0 || P.y[i] < 0.) continue;
+    rows[static_cast<std::size_t>(P.y[i] / d0)] |= static_cast<std::uint8_t>(P.x[i] >= L - d0 ? 1 : 2);
+  }
+  for (std::size_t k = nrows; k-- > 0;)
+    if (rows[k] == 3) return static_cast<Real>(k + 1) * d0;
+  return 0.;
+}
+
 Real area_at_floor(const Particles& P, Real p_floor) {
   // The floor clamps p to p_floor exactly; a relative margin takes the rounding.
   const Real at = p_floor + 1e-9 * std::abs(p_floor);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -108,7 +109,8 @@ class RunWriter {
                            wall_force(S, scene_), e.kinetic, e.potential, e.elastic, ct,
                            runup(S.particles(), scene_.geometry.L, scene_.sph.d0),
                            area_at_floor(S.particles(), scene_.fluid.p_vapour - scene_.fluid.p_atm),
-                           S.nearest_pair(), S.inflow().energy, S.removed_energy(), last_.mach, last_.drho};
+                           S.nearest_pair(), S.inflow().energy, S.removed_energy(), last_.mach, last_.drho,
+                           runup_thick(S.particles(), scene_.geometry.L, scene_.sph.d0, rows_)};
     static_assert(std::size(vals) == std::size(h5::run_file::series::scalars));
     for (std::size_t k = 0; k < cols_.size(); ++k) cols_[k].append(vals[k]);
     const double xp = probe_x(scene_);
@@ -233,6 +235,7 @@ class RunWriter {
   std::vector<h5::Series> cols_;
   h5::Series probe_p_, probe_w_, gauge_;
   std::vector<double> row_p_, row_w_, row_g_;
+  std::vector<std::uint8_t> rows_;  // runup_thick's scratch
   Compressibility last_;
   std::vector<double> times_;
 };

@@ -26,7 +26,7 @@ endforeach()
 # The suite's own solver (foam_case/solvers/): Debian's compressibleInterFoam
 # bit for bit without cavitation, and a restart that repeats the straight
 # run. Skipped (77) where it was not built.
-foreach(_t solver_bitwise restart_exact)
+foreach(_t solver_bitwise restart_exact water_mass)
   add_test(NAME foam_${_t}
     COMMAND bash ${_impact_root}/tests/needs.sh compressibleInterFoam blockMesh foamDictionary --
             bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${_t}.sh ${_impact_root} ${CMAKE_CURRENT_SOURCE_DIR}

@@ -17,25 +17,38 @@
     1 - rho / rho_sat (the vapour's own 0.017 kg/m^3 is neglected).
 
     How it enters the solver:
+    - at the start of a step each cell's water mass alpha1 rho1 is kept;
+      after the alpha equation the water's mass flux of the step (its
+      volume flux alphaPhi1 times the face density, the water part of the
+      rhoPhi that the momentum and energy equations carry) gives the mass
+      each cell must hold at the end of it;
     - before the pressure equation (after the thermo's update) the water's
       density and compressibility are set from the branch where p < p_v, so
       the pressure equation solves continuity with the branch's psi;
-    - the pressure equation runs unclipped in the water's cells, and its
-      density update, rho += psi dp, is continuity's density;
-    - after it, in each water cell (alpha >= alphaWater) that is on the
-      branch or was at the start of the step, the pressure is the branch's
-      inverse of that density: the density stays what continuity made it
-      and the pressure follows it. The other cells, the interface's and the
-      air's, keep the case's floor pMin inside the pressure equation, as
-      Debian's solver does in every cell.
-    alphaWater is 0.99: on the coarse impact to 10 ms the branch in the
-    interface's cells as well (alphaWater 0.5) lost 22 % of the water and
-    0.01 failed, since the alpha equation takes the phases' compressibility
-    source dgdt one step late, and a water phase a million times softer
-    than the liquid makes that lag large; at 0.99 the water mass changed by
-    -0.31 %, against +1.25 % for the clipped solver.
-    The clipped solver instead holds rho at rho(pMin) while the flux keeps
-    the expansion: water is created in every clipped cell.
+    - the pressure equation runs unclipped in the water's cells; after it,
+      in each water cell (alpha >= alphaWater) that is on the branch or was
+      at the start of the step, the density is that mass over the water's
+      volume and the pressure the branch's inverse of it: the density follows
+      continuity and the pressure follows the density;
+    - the interface's and the air's cells keep the case's floor pMin inside
+      the pressure equation, as Debian's solver has it in every cell; in an
+      interface cell held at it the water's density is that of pMin, so the
+      water's volume fraction is its mass over that density and the gas
+      (air and vapour) fills the rest: the void a cavity opens at the
+      interface, where Debian's solver instead fills it with created water.
+    Water mass over 0-0.01 s with the floor on (measured): the coarse impact
+    (0.025 m cells) -0.025 %, the paper's scene (c0 = 1400, 0.01 m cells)
+    -0.019 %; the clipped solver +1.25 % and +1.67 %. The density update of
+    the pressure equation alone (rho += psi dp, the previous step's fluxes)
+    lost 0.44 % of the coarse impact's water in the branch's cells, and the
+    interface's cells at pMin created 0.20 %: the two corrections above. What
+    is left is the liquid's cells (-0.027 %), left to the unchanged solver.
+    alphaWater is 0.99: with the pressure equation's density update alone
+    (before the mass closure above) the branch in the interface's cells as well
+    (alphaWater 0.5) lost 22 % of the water and 0.01 failed, since the alpha
+    equation takes the phases' compressibility source dgdt one step late,
+    and a water phase a million times softer than the liquid makes that lag
+    large.
 
     Chosen by constant/cavitationProperties: model none (Debian's solver,
     bit for bit) or barotropic with pVapour.
@@ -62,6 +75,8 @@ class cavitation
     boolList branch_;           // on the branch at the start of the step
     label cells_ = 0;           // water cells on the branch after the step
     label floored_ = 0;         // of them, cells at pFloor
+    label interface_ = 0;       // interface cells at pMinAir, water volume from mass
+    scalarField mass_;          // the water's mass per unit volume each cell must hold
     scalar rhoMin_ = GREAT;     // the lowest water density there
     autoPtr<volScalarField> floor_;  // the pressure equation's floor, per cell
 
@@ -124,6 +139,7 @@ public:
     bool on() const { return on_; }
     label cells() const { return cells_; }
     label floored() const { return floored_; }
+    label interface() const { return interface_; }
     scalar rhoMin() const { return rhoMin_; }
 
     // The floor the pressure equation clips p at (its pMin): the case's
@@ -164,45 +180,91 @@ public:
         }
     }
 
-    // After a pressure corrector (run with floor() as its pMin): in the
-    // water cells on the branch, or on it at the start of the step, the
-    // pressure of the density continuity gave (the thermo's rho, left as it
-    // is) and the water's psi of the branch each cell is now on, for the
-    // next corrector; p_rgh from p, and p's boundary values from p_rgh's.
+    // At the start of a time step: the water's mass in each cell.
+    void startStep(const volScalarField& alpha1, const volScalarField& rho1)
+    {
+        if (!on_) return;
+        mass_ = alpha1.primitiveField()*rho1.primitiveField();
+    }
+
+    // After the alpha equation: the water's mass flux of this step, the
+    // flux the momentum and energy equations carry (rhoPhi's water part),
+    // and from it the mass each cell must hold at the end of the step.
+    void massFlux
+    (
+        const surfaceScalarField& alphaPhi1,
+        const volScalarField& rho1
+    )
+    {
+        if (!on_) return;
+        const scalar dt = rho1.mesh().time().deltaTValue();
+        mass_ -= dt*fvc::div(alphaPhi1*fvc::interpolate(rho1))().primitiveField();
+    }
+
+    // After a pressure corrector (run with floor() as its pMin), the water
+    // keeps the mass its flux gives each cell:
+    // - in a water cell (alpha >= alphaWater) on the branch, or on it at the
+    //   start of the step, the density is that mass over the cell's water
+    //   volume, and the pressure the branch's (or the liquid's) inverse of
+    //   that density;
+    // - in an interface cell the pressure equation floored at pMinAir, the
+    //   water is at that pressure and its density held, so the water's
+    //   volume fraction is that mass over that density; the gas takes the
+    //   rest of the cell (the void a cavity opens at the interface);
+    // then the mixture density, p_rgh from p, and p's boundary values.
     void correctPressure
     (
         volScalarField& p,
         volScalarField& p_rgh,
-        const volScalarField& rho,
+        volScalarField& rho,
         const volScalarField& gh,
-        const volScalarField& alpha1,
-        rhoThermo& water
+        volScalarField& alpha1,
+        volScalarField& alpha2,
+        const scalar pMinAir,
+        rhoThermo& water,
+        rhoThermo& air
     )
     {
         if (!on_) return;
-        const scalarField& rho1 = water.rho().primitiveField();
+        scalarField& rho1 = water.rho().primitiveFieldRef();
+        const scalarField& rho2 = air.rho().primitiveFieldRef();
         scalarField& psi1 =
             const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
         scalarField& pc = p.primitiveFieldRef();
+        scalarField& a1 = alpha1.primitiveFieldRef();
+        scalarField& a2 = alpha2.primitiveFieldRef();
+        scalarField& rhoc = rho.primitiveFieldRef();
         cells_ = 0;
         floored_ = 0;
+        interface_ = 0;
         rhoMin_ = GREAT;
         forAll(pc, i)
         {
-            if (alpha1[i] < alphaWater_)
+            if (a1[i] < alphaWater_)
             {
-                continue;   // floored at pMinAir in the pressure equation
+                if (pc[i] <= pMinAir*(1 + SMALL) && a1[i] > 0)
+                {
+                    a1[i] = min(max(mass_[i]/rho1[i], scalar(0)), scalar(1));
+                    a2[i] = 1 - a1[i];
+                    rhoc[i] = a1[i]*rho1[i] + a2[i]*rho2[i];
+                    ++interface_;
+                }
+                continue;
             }
             if (pc[i] >= pVapour_ && !branch_[i] && rho1[i] >= rhoSat_[i])
             {
                 continue;
             }
+            rho1[i] = mass_[i]/a1[i];
             if (rho1[i] < rhoSat_[i])
             {
                 pc[i] = pVapour_*rho1[i]/rhoSat_[i];
                 if (pc[i] < pFloor_)
                 {
+                    // (no water left to speak of: the floor's density, the
+                    // one place the closure gives up mass; counted)
                     pc[i] = pFloor_;
+                    rho1[i] = rhoSat_[i]*pFloor_/pVapour_;
                     ++floored_;
                 }
                 psi1[i] = rhoSat_[i]/pVapour_;
@@ -214,8 +276,11 @@ public:
                 pc[i] = pVapour_ + (rho1[i] - rhoSat_[i])/psiLiquid_[i];
                 psi1[i] = psiLiquid_[i];
             }
+            rhoc[i] = a1[i]*rho1[i] + a2[i]*rho2[i];
         }
-        p_rgh.primitiveFieldRef() = pc - rho.primitiveField()*gh.primitiveField();
+        alpha1.correctBoundaryConditions();
+        alpha2.correctBoundaryConditions();
+        p_rgh.primitiveFieldRef() = pc - rhoc*gh.primitiveField();
         p_rgh.correctBoundaryConditions();
         volScalarField::Boundary& pb = p.boundaryFieldRef();
         forAll(pb, patchi)

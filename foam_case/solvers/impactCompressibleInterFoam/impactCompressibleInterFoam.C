@@ -104,10 +104,12 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        cavitation.startStep(alpha1, mixture.thermo1().rho());
         while (pimple.loop())
         {
             #include "alphaControls.H"
             #include "compressibleAlphaEqnSubCycle.H"
+            cavitation.massFlux(alphaPhi1, mixture.thermo1().rho());
 
             turbulence.correctPhasePhi();
 
@@ -125,7 +127,8 @@ int main(int argc, char *argv[])
                     #include "pEqn.H"
                     cavitation.correctPressure
                     (
-                        p, p_rgh, rho, gh, alpha1, mixture.thermo1()
+                        p, p_rgh, rho, gh, alpha1, alpha2, pMinAir,
+                        mixture.thermo1(), mixture.thermo2()
                     );
                 }
                 else
@@ -147,7 +150,9 @@ int main(int argc, char *argv[])
                 << " water cells below pVapour, "
                 << returnReduce(cavitation.floored(), sumOp<label>())
                 << " at pFloor, lowest density "
-                << returnReduce(cavitation.rhoMin(), minOp<scalar>()) << endl;
+                << returnReduce(cavitation.rhoMin(), minOp<scalar>())
+                << ", " << returnReduce(cavitation.interface(), sumOp<label>())
+                << " interface cells at pMin" << endl;
         }
 
         runTime.write();

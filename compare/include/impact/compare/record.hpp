@@ -42,6 +42,7 @@ struct Record {
   std::vector<double> e_removed;            ///< energy taken out by particles leaving the domain so far [J/m] (SPH)
   std::vector<double> mach, drho_max;       ///< largest |v| / c0 and |rho / rho0 - 1| of the fluid at t (SPH)
   std::vector<double> runup;                ///< highest wet point on the wall face [m] at t
+  std::vector<double> runup_thick;          ///< top of the highest water two cells / spacings thick at the wall [m]
   std::vector<double> area_at_floor;        ///< water area at p <= p_vapour - p_atm [m2/m] at t
   std::vector<double> pair_min;             ///< nearest particle pair [m] at t (SPH); empty for OpenFOAM
   std::vector<double> gauge_x;              ///< x of the water-depth gauges [m] (the scene's [probes] gauges)

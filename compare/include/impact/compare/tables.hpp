@@ -80,6 +80,8 @@ struct ShortTermRow {
 struct ShortTermSeries {
   std::vector<double> t;
   std::vector<double> sph_runup, foam_runup;  ///< highest wet point on the wall face [m] (NaN: no value)
+  /// top of the highest water at least two particle spacings / cells thick at the wall [m]
+  std::vector<double> sph_runup_thick, foam_runup_thick;
   std::vector<double> sph_area, foam_area;    ///< water area at the cavitation floor [m2/m]
 };
 

@@ -76,11 +76,12 @@ inline constexpr const char* e_inflow = "e_inflow";    ///< energy the inflow br
 inline constexpr const char* e_removed = "e_removed";  ///< energy the removed particles took out so far [J/m]
 inline constexpr const char* mach = "mach";            ///< max |v| / c0 over the fluid
 inline constexpr const char* drho_max = "drho_max";    ///< max |rho / rho0 - 1| over the fluid
+inline constexpr const char* runup_thick = "runup_thick";  ///< top of the highest fluid row two spacings thick at the wall [m]
 /// The one-column series, in the order the writer appends them.
 inline constexpr const char* scalars[] = {t,          step,      dt,          p_max,      p_max_x, p_max_y,
                                           wall_force, e_kinetic, e_potential, e_elastic, ct,
                                           runup,      area_at_floor, pair_min, e_inflow, e_removed,
-                                          mach,       drho_max};
+                                          mach,       drho_max,  runup_thick};
 }  // namespace series
 
 /// Particle snapshots: `snapshots/NNNN/` with attributes t and step.

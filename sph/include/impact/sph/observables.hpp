@@ -3,6 +3,9 @@
 ///        pressure, the field peak, energy and momentum.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "impact/sph/cell_list.hpp"
 #include "impact/sph/eos.hpp"
 #include "impact/sph/kernel.hpp"
@@ -41,6 +44,14 @@ struct ProbeReading {
 /// \brief Run-up: the top (y + band / 2) of the highest fluid particle within
 ///        `band` (d0) of the wall face x = L (x >= L - band) [m]; 0 when none is.
 [[nodiscard]] Real runup(const Particles& P, Real L, Real band);
+/// \brief Run-up of the layer at least two particle spacings thick: the top
+///        ((k + 1) d0) of the highest row k (d0 <= ... k d0 <= y < (k + 1) d0)
+///        that holds fluid both within d0 of the wall face (x >= L - d0) and
+///        in the next d0 out (L - 2 d0 <= x < L - d0) [m]; 0 when none does.
+///        A film one particle thick does not count, as a layer one cell
+///        thick does not count in the Eulerian solver's measure.
+///        `rows` is scratch (reused between calls, grown as the water climbs).
+[[nodiscard]] Real runup_thick(const Particles& P, Real L, Real d0, std::vector<std::uint8_t>& rows);
 /// \brief Area of the fluid at or below the pressure `p_floor` (the
 ///        cavitation floor), sum of m / rho [m2 per m].
 [[nodiscard]] Real area_at_floor(const Particles& P, Real p_floor);
