@@ -147,3 +147,38 @@ TEST(Shifting, DensityGradientIsReadToFirstOrder) {
   EXPECT_NEAR(mid.rx, want, 0.05 * want);
   EXPECT_NEAR(mid.ry, 0., 1e-6 * want);
 }
+
+// The near-surface threshold catches every row whose kernel reaches past a
+// flat free surface, and no row inside, for both kernels at their shipped
+// smoothing lengths: a lattice summed by brute force.
+TEST(Shifting, NearSurfaceThresholdCatchesEveryRowTheSurfaceTruncates) {
+  for (const auto& [shape, ratio] :
+       {std::pair{KernelShape::cubic_spline, 1.3}, std::pair{KernelShape::wendland_c2, 2.0}}) {
+    const Kernel W(ratio * d0, shape);
+    const Real limit = near_surface_divr(W, d0);
+    const int n = 17;
+    ParticleShifting s = term();
+    s.inv_w_d0 = 1. / W.W(d0);
+    std::vector<ShiftSum> S(static_cast<std::size_t>(n * n));
+    const Cloud c = lattice(n);
+    const ParticleShifting::Visitor v(s, c.sides.data(), W, S.data());
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+      auto a = v.begin(static_cast<std::int32_t>(i));
+      for (std::size_t j = i + 1; j < c.x.size(); ++j) {
+        const Real rx = c.x[i] - c.x[j], ry = c.y[i] - c.y[j], r2 = rx * rx + ry * ry;
+        if (r2 < W.support() * W.support()) v.pair(a, static_cast<std::int32_t>(j), rx, ry, r2);
+      }
+      v.end(static_cast<std::int32_t>(i), a);
+    }
+    // the middle column, from the top row down to the middle of the block
+    for (int k = 0; k <= n / 2; ++k) {
+      const ShiftSum& r = S[index(n, n / 2, n - 1 - k)];
+      const bool truncated = (k + 1) * d0 < W.support() - 1e-12;
+      if (truncated)
+        EXPECT_LT(r.divr, limit) << "h/d0 " << ratio << ": row " << k << " below the surface";
+      else
+        EXPECT_GT(r.divr, limit) << "h/d0 " << ratio << ": row " << k << " below the surface";
+      EXPECT_NEAR(r.divr, lattice_divr(W, d0, truncated ? k : -1), 1e-9);
+    }
+  }
+}

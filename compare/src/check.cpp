@@ -333,7 +333,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
         if (c.rows.size() < 2) throw ReadError(c.source + ": fewer than two rows");
         const double m0 = c.number(c.rows.front(), "water_mass"), m1 = c.number(c.rows.back(), "water_mass");
         char d[128];
-        std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against t = 0: relative change",
+        std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against its first sample: relative change",
                       c.number(c.rows.back(), "t"));
         record(fmt_row(dir, "series_foam.csv", d), rel(m1, m0), lim);
       }

@@ -370,8 +370,12 @@ std::string markdown(const Inputs& in, const Tables& T) {
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
       const double v0 = s.geometry.h0 * s.geometry.water_length();
       o << "- " << long_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
-        << " of h0 column at " << fmt("%.3g", r->t.back()) << " s (cells at pMin add volume where the water is in tension)\n";
+        << " of h0 column at " << fmt("%.3g", r->t.back()) << " s (it grows where the water is in tension: "
+        << "cavitated water, or water created at pMin by a solver that clips there)\n";
     }
+    if (r->water_mass.size() == r->t.size() && r->t.size() > 1)
+      o << "- " << long_name(r->solver) << " water mass: " << fmt("%+.4f %%", 100. * (r->water_mass.back() / r->water_mass.front() - 1.))
+        << " from the first sample to " << fmt("%.3g", r->t.back()) << " s\n";
   }
   o << "\n## Very short term: peak of the pressure field p_p [MPa] (error against p_J)\n\n";
   std::vector<std::string> solvers;

@@ -69,6 +69,7 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
   shifting_.max_step = 0.05 * h;
   shifting_.surface_anticlumping = s.sph.shifting_scope == scene::ShiftingScope::all;
+  shifting_.near_surface_divr = near_surface_divr(W_, s.sph.d0);
 
   static constexpr auto table = pass_table(std::make_index_sequence<kPasses>{});
   const int mask = (s.physics.viscosity ? kViscosity : 0) | (s.physics.density_diffusion ? kDiffusion : 0) |

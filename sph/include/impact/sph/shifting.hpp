@@ -46,6 +46,36 @@ struct alignas(64) ShiftSum {
   Real cx = 0., cy = 0.;    ///< sum_b R max((W/W(d0))^n - 1, 0) V_b grad_a W_ab [1/m]: neighbours closer than d0
 };
 
+/// \brief div r of a particle of a square lattice (spacing d0, volume d0^2)
+///        in row k below the top row of a flat free surface (k < 0: inside,
+///        the whole kernel in the fluid).
+[[nodiscard]] inline Real lattice_divr(const Kernel& W, Real d0, int k) noexcept {
+  const int m = static_cast<int>(std::ceil(W.support() / d0)) + 1;
+  Real divr = 0.;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= (k < 0 ? m : k); ++j) {  // j rows above the particle
+      if (i == 0 && j == 0) continue;
+      const Real r = d0 * std::hypot(static_cast<Real>(i), static_cast<Real>(j));
+      if (r < W.support()) divr -= d0 * d0 * r * r * W.F(r);
+    }
+  return divr;
+}
+
+/// \brief The div r below which a particle is near a free surface: halfway
+///        between the lattice's inside value and the largest value of the
+///        rows whose kernel reaches past a flat surface (rows k with
+///        (k + 1) d0 < 2h below the top row). Those rows sense the missing
+///        fluid above as a concentration gradient and a full shift would
+///        move them up into the gap; shifted along the surface only, they
+///        leave the water's height alone. (Wendland C2 at h = 2 d0: rows
+///        0-2 at 1.18, 1.63, 1.94 against 2.00 inside, threshold 1.97; the
+///        cubic spline at 1.3 d0: 1.28, 1.90 against 2.02, threshold 1.96.)
+[[nodiscard]] inline Real near_surface_divr(const Kernel& W, Real d0) noexcept {
+  Real deepest = 0.;
+  for (int k = 0; (k + 1) * d0 < W.support(); ++k) deepest = std::max(deepest, lattice_divr(W, d0, k));
+  return 0.5 * (deepest + lattice_divr(W, d0, -1));
+}
+
 /// \brief The shifting term: its constants, what one pair adds to the sums,
 ///        and a pair visitor of the sums alone.
 struct ParticleShifting {
