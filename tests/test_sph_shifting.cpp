@@ -84,11 +84,11 @@ TEST(Shifting, RegularLatticeStaysPutAndReadsFullInside) {
   const ShiftSum& mid = S[index(n, 5, 5)];
   EXPECT_NEAR(mid.divr, 2., 0.05);  // div r = 2 inside a 2D fluid
   Real dx, dy;
-  s.shift(mid, 1e-6, dx, dy);
+  s.shift(mid, s.near_by_divr(mid), 1e-6, dx, dy);
   EXPECT_LT(std::hypot(dx, dy), 1e-12 * d0);
   // a corner of the block is a free surface: no shift at all
   EXPECT_LT(S[index(n, 0, 0)].divr, s.surface_divr);
-  s.shift(S[index(n, 0, 0)], 1e-6, dx, dy);
+  s.shift(S[index(n, 0, 0)], s.near_by_divr(S[index(n, 0, 0)]), 1e-6, dx, dy);
   EXPECT_EQ(dx, 0.);
   EXPECT_EQ(dy, 0.);
 }
@@ -101,11 +101,11 @@ TEST(Shifting, ParticlePushedTowardsANeighbourIsMovedBack) {
   const auto s = term();
   const auto S = sums(c, s);
   Real dx, dy;
-  s.shift(S[k], 1e-6, dx, dy);
+  s.shift(S[k], s.near_by_divr(S[k]), 1e-6, dx, dy);
   EXPECT_LT(dx, 0.) << "moved back towards its lattice site";
   EXPECT_LT(std::abs(dy), 1e-9 * std::abs(dx));
   // the neighbour it crowds is pushed the other way
-  s.shift(S[index(n, 6, 5)], 1e-6, dx, dy);
+  s.shift(S[index(n, 6, 5)], s.near_by_divr(S[index(n, 6, 5)]), 1e-6, dx, dy);
   EXPECT_GT(dx, 0.);
 }
 
@@ -131,7 +131,7 @@ TEST(Shifting, NearTheSurfaceOnlyAlongIt) {
   ASSERT_GE(S[k].divr, s.surface_divr);
   ASSERT_LT(S[k].divr, s.near_surface_divr);
   Real dx, dy;
-  s.shift(S[k], 1e-6, dx, dy);
+  s.shift(S[k], s.near_by_divr(S[k]), 1e-6, dx, dy);
   const Real nx = S[k].nx, ny = S[k].ny, nn = std::hypot(nx, ny);
   EXPECT_NEAR((dx * nx + dy * ny) / nn, 0., 1e-12 * d0) << "nothing along the surface normal";
   EXPECT_GT(std::hypot(dx, dy), 0.) << "but moved along the surface";
@@ -148,37 +148,46 @@ TEST(Shifting, DensityGradientIsReadToFirstOrder) {
   EXPECT_NEAR(mid.ry, 0., 1e-6 * want);
 }
 
-// The near-surface threshold catches every row whose kernel reaches past a
-// flat free surface, and no row inside, for both kernels at their shipped
-// smoothing lengths: a lattice summed by brute force.
-TEST(Shifting, NearSurfaceThresholdCatchesEveryRowTheSurfaceTruncates) {
+// With every particle shifted, "near a free surface" is the kernel's
+// reach of a free-surface particle (Sun et al.): below a flat surface every
+// row whose kernel sees past it is marked, deeper rows are not, whichever
+// the kernel; and a crowded particle inside stays unmarked, so that the
+// shift that parts it from its neighbour is kept whole.
+TEST(Shifting, NearSurfaceIsTheKernelsReachOfTheSurface) {
   for (const auto& [shape, ratio] :
        {std::pair{KernelShape::cubic_spline, 1.3}, std::pair{KernelShape::wendland_c2, 2.0}}) {
     const Kernel W(ratio * d0, shape);
-    const Real limit = near_surface_divr(W, d0);
     const int n = 17;
     ParticleShifting s = term();
     s.inv_w_d0 = 1. / W.W(d0);
-    std::vector<ShiftSum> S(static_cast<std::size_t>(n * n));
-    const Cloud c = lattice(n);
+    Cloud c = lattice(n);
+    const std::size_t crowded = index(n, n / 2, n / 2);
+    c.x[crowded] += 0.3 * d0;  // deep inside, pushed towards a neighbour
+    std::vector<ShiftSum> S(c.x.size());
     const ParticleShifting::Visitor v(s, c.sides.data(), W, S.data());
-    for (std::size_t i = 0; i < c.x.size(); ++i) {
-      auto a = v.begin(static_cast<std::int32_t>(i));
-      for (std::size_t j = i + 1; j < c.x.size(); ++j) {
-        const Real rx = c.x[i] - c.x[j], ry = c.y[i] - c.y[j], r2 = rx * rx + ry * ry;
-        if (r2 < W.support() * W.support()) v.pair(a, static_cast<std::int32_t>(j), rx, ry, r2);
+    std::vector<Kind> kind(c.x.size(), Kind::fluid);
+    std::vector<std::uint8_t> near(c.x.size(), 0);
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t i = 0; i < c.x.size(); ++i) {
+        const NearSurface ns(S.data(), kind.data(), s.surface_divr, near.data());
+        auto a = v.begin(static_cast<std::int32_t>(i));
+        auto b = ns.begin(static_cast<std::int32_t>(i));
+        for (std::size_t j = i + 1; j < c.x.size(); ++j) {
+          const Real rx = c.x[i] - c.x[j], ry = c.y[i] - c.y[j], r2 = rx * rx + ry * ry;
+          if (r2 >= W.support() * W.support()) continue;
+          if (pass == 0) v.pair(a, static_cast<std::int32_t>(j), rx, ry, r2);
+          else ns.pair(b, static_cast<std::int32_t>(j), rx, ry, r2);
+        }
+        if (pass == 0) v.end(static_cast<std::int32_t>(i), a);
+        else ns.end(static_cast<std::int32_t>(i), b);
       }
-      v.end(static_cast<std::int32_t>(i), a);
+    for (int k = 1; k <= n / 2; ++k) {  // the middle column, down from the top row
+      const bool reach = k * d0 < W.support();
+      EXPECT_EQ(near[index(n, n / 2, n - 1 - k)] != 0, reach) << "h/d0 " << ratio << ": row " << k << " below the surface";
     }
-    // the middle column, from the top row down to the middle of the block
-    for (int k = 0; k <= n / 2; ++k) {
-      const ShiftSum& r = S[index(n, n / 2, n - 1 - k)];
-      const bool truncated = (k + 1) * d0 < W.support() - 1e-12;
-      if (truncated)
-        EXPECT_LT(r.divr, limit) << "h/d0 " << ratio << ": row " << k << " below the surface";
-      else
-        EXPECT_GT(r.divr, limit) << "h/d0 " << ratio << ": row " << k << " below the surface";
-      EXPECT_NEAR(r.divr, lattice_divr(W, d0, truncated ? k : -1), 1e-9);
-    }
+    EXPECT_EQ(near[crowded], 0) << "h/d0 " << ratio;
+    Real dx, dy;
+    s.shift(S[crowded], near[crowded] != 0, 1e-6, dx, dy);
+    EXPECT_LT(dx, 0.) << "h/d0 " << ratio << ": moved back from its neighbour";
   }
 }

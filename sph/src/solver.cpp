@@ -69,7 +69,6 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   shifting_.inv_w_d0 = 1. / W_.W(s.sph.d0);
   shifting_.max_step = 0.05 * h;
   shifting_.surface_anticlumping = s.sph.shifting_scope == scene::ShiftingScope::all;
-  shifting_.near_surface_divr = near_surface_divr(W_, s.sph.d0);
 
   static constexpr auto table = pass_table(std::make_index_sequence<kPasses>{});
   const int mask = (s.physics.viscosity ? kViscosity : 0) | (s.physics.density_diffusion ? kDiffusion : 0) |
@@ -94,6 +93,7 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   r2min_.reserve(cap);
   fluid_.reserve(cap);
   if (s.physics.shifting) shift_sums_.reserve(cap);
+  if (s.physics.shifting && s.sph.shifting_scope == scene::ShiftingScope::all) near_surface_.reserve(cap);
   dt_floor_ = s.checks.dt_min * s.sph_dt_estimate();
   rebuild();
   refresh_state();
@@ -105,6 +105,7 @@ void Solver::rebuild() {
   sides_.resize(n);
   r2min_.assign(n, std::numeric_limits<Real>::infinity());
   if (scene_.physics.shifting) shift_sums_.resize(n);
+  if (scene_.physics.shifting && scene_.sph.shifting_scope == scene::ShiftingScope::all) near_surface_.resize(n);
   const Real skin = opt_.skin_over_h * W_.h();
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
   P_.permute(cells_.sorted(), scratch_);
@@ -263,6 +264,12 @@ void Solver::shift(Real dt) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   const ShiftSum* sums = shift_sums_.data();
   const bool tension_only = scene_.sph.shifting_scope == scene::ShiftingScope::tension;
+  if (!tension_only) {
+    // near a free surface: a free-surface particle within the kernel's reach
+    std::fill(near_surface_.begin(), near_surface_.end(), std::uint8_t{0});
+    pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_,
+                              NearSurface(sums, P_.kind.data(), shifting_.surface_divr, near_surface_.data()));
+  }
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     // By default only particles in tension: the tensile instability lives
@@ -270,7 +277,8 @@ void Solver::shift(Real dt) {
     // makes it; [sph] shifting_scope = "all" moves every fluid particle.
     if (P_.kind[i] != Kind::fluid || (tension_only && P_.p[i] >= 0.)) continue;
     Real dx, dy;
-    shifting_.shift(sums[i], dt, dx, dy);
+    const bool near = tension_only ? shifting_.near_by_divr(sums[i]) : near_surface_[static_cast<std::size_t>(i)] != 0;
+    shifting_.shift(sums[i], near, dt, dx, dy);
     // the density at the new position, to first order
     const Real drho = dx * sums[i].rx + dy * sums[i].ry;
     P_.log_rho[i] += std::log1p(drho / P_.rho[i]);

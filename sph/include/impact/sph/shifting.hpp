@@ -13,9 +13,14 @@
 ///        nothing is pushed into it. Where the particle's neighbourhood is
 ///        open (div r = -sum_b V_b r_ab . grad_a W_ab below `surface_divr`;
 ///        2 inside the fluid in 2D) the particle sits at a free surface and is
-///        not shifted; below `near_surface_divr` it is shifted along the
-///        surface only (the part along n = -sum_b V_b grad_a W_ab / |...| is
-///        removed), so that the surface neither diffuses outwards nor crowds.
+///        not shifted; near one it is shifted along the surface only (the
+///        part along n = -sum_b V_b grad_a W_ab / |...| is removed), so that
+///        the surface neither diffuses outwards nor crowds. Near: with
+///        every particle shifted, within the kernel's reach of a free-surface
+///        particle (`NearSurface`, Sun et al.'s vicinity), so that no row
+///        whose kernel sees the gap above the surface is drawn up into it
+///        and still water keeps its height; with particles in tension only,
+///        div r below `near_surface_divr`.
 ///        With `surface_anticlumping` a free-surface particle moves by the
 ///        anti-clumping part of its neighbours closer than d0 alone.
 ///
@@ -46,36 +51,6 @@ struct alignas(64) ShiftSum {
   Real cx = 0., cy = 0.;    ///< sum_b R max((W/W(d0))^n - 1, 0) V_b grad_a W_ab [1/m]: neighbours closer than d0
 };
 
-/// \brief div r of a particle of a square lattice (spacing d0, volume d0^2)
-///        in row k below the top row of a flat free surface (k < 0: inside,
-///        the whole kernel in the fluid).
-[[nodiscard]] inline Real lattice_divr(const Kernel& W, Real d0, int k) noexcept {
-  const int m = static_cast<int>(std::ceil(W.support() / d0)) + 1;
-  Real divr = 0.;
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= (k < 0 ? m : k); ++j) {  // j rows above the particle
-      if (i == 0 && j == 0) continue;
-      const Real r = d0 * std::hypot(static_cast<Real>(i), static_cast<Real>(j));
-      if (r < W.support()) divr -= d0 * d0 * r * r * W.F(r);
-    }
-  return divr;
-}
-
-/// \brief The div r below which a particle is near a free surface: halfway
-///        between the lattice's inside value and the largest value of the
-///        rows whose kernel reaches past a flat surface (rows k with
-///        (k + 1) d0 < 2h below the top row). Those rows sense the missing
-///        fluid above as a concentration gradient and a full shift would
-///        move them up into the gap; shifted along the surface only, they
-///        leave the water's height alone. (Wendland C2 at h = 2 d0: rows
-///        0-2 at 1.18, 1.63, 1.94 against 2.00 inside, threshold 1.97; the
-///        cubic spline at 1.3 d0: 1.28, 1.90 against 2.02, threshold 1.96.)
-[[nodiscard]] inline Real near_surface_divr(const Kernel& W, Real d0) noexcept {
-  Real deepest = 0.;
-  for (int k = 0; (k + 1) * d0 < W.support(); ++k) deepest = std::max(deepest, lattice_divr(W, d0, k));
-  return 0.5 * (deepest + lattice_divr(W, d0, -1));
-}
-
 /// \brief The shifting term: its constants, what one pair adds to the sums,
 ///        and a pair visitor of the sums alone.
 struct ParticleShifting {
@@ -83,7 +58,9 @@ struct ParticleShifting {
   Real inv_w_d0;       ///< 1 / W(d0)
   Real R = 0.2;        ///< anti-clumping strength
   Real surface_divr = 1.5;  ///< div r below this: a free-surface particle, not shifted
-  Real near_surface_divr = 1.9;  ///< div r below this: near a free surface, shifted along it only
+  /// div r below this: near a free surface (shifting in tension only; with
+  /// every particle shifted, `NearSurface` marks them instead)
+  Real near_surface_divr = 1.9;
   Real max_step;       ///< largest shift per step [m]
   /// A free-surface particle moves by the anti-clumping part alone, from the
   /// neighbours closer than d0 (the cx, cy sum): a thin sheet or a spray has
@@ -172,8 +149,12 @@ struct ParticleShifting {
     const Kernel& W_;
   };
 
-  /// The shift of a particle over a step dt from its sums (0 at a free surface).
-  void shift(const ShiftSum& s, Real dt, Real& dx, Real& dy) const noexcept {
+  /// Whether a particle is near a free surface by its div r alone.
+  [[nodiscard]] bool near_by_divr(const ShiftSum& s) const noexcept { return s.divr < near_surface_divr; }
+
+  /// The shift of a particle over a step dt from its sums (0 at a free
+  /// surface, along the surface only where `near`).
+  void shift(const ShiftSum& s, bool near, Real dt, Real& dx, Real& dy) const noexcept {
     dx = dy = 0.;
     if (s.divr < surface_divr) {
       if (!surface_anticlumping) return;
@@ -183,7 +164,7 @@ struct ParticleShifting {
       dx = -coeff * dt * s.gx;
       dy = -coeff * dt * s.gy;
     }
-    if (s.divr >= surface_divr && s.divr < near_surface_divr) {
+    if (s.divr >= surface_divr && near) {
       const Real n2 = s.nx * s.nx + s.ny * s.ny;
       if (n2 > 0.) {
         const Real along = (dx * s.nx + dy * s.ny) / n2;
@@ -198,6 +179,37 @@ struct ParticleShifting {
       dy *= k;
     }
   }
+};
+
+/// \brief The pair visitor (`PairList::for_each_pair`, pairs within the
+///        kernel's support) that marks, in `near` (zeroed beforehand), the
+///        fluid particles with a free-surface fluid particle (div r below
+///        `surface_divr`) among their neighbours.
+class NearSurface {
+ public:
+  NearSurface(const ShiftSum* sums, const Kind* kind, Real surface_divr, std::uint8_t* near) noexcept
+      : sums_(sums), kind_(kind), surface_divr_(surface_divr), near_(near) {}
+
+  struct Acc {
+    bool surface, near;
+  };
+  [[nodiscard]] Acc begin(std::int32_t i) const noexcept { return {surface(i), false}; }
+  void pair(Acc& a, std::int32_t j, Real, Real, Real) const noexcept {
+    a.near = a.near || surface(j);
+    if (a.surface) near_[j] = 1;
+  }
+  void end(std::int32_t i, const Acc& a) const noexcept {
+    if (a.near) near_[i] = 1;
+  }
+
+ private:
+  [[nodiscard]] bool surface(std::int32_t i) const noexcept {
+    return kind_[i] == Kind::fluid && sums_[i].divr < surface_divr_;
+  }
+  const ShiftSum* sums_;
+  const Kind* kind_;
+  Real surface_divr_;
+  std::uint8_t* near_;
 };
 
 }  // namespace impact::sph
