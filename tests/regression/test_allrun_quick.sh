@@ -26,7 +26,7 @@ for scene in impact-c1400 impact-c700; do
     header "$d/very_short.csv" "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s"
     header "$d/wall_agreement.csv" "c0,pair,window,rms_rel,peak_rel"
     header "$d/short_term.csv" "solver,c0,st,peak_pa,peak_abs_pa,y_m,mean_pa,repro_rel,ct_s,status"
-    header "$d/runup.csv" "t,sph_m,foam_m"
+    header "$d/runup.csv" "t,sph_m,foam_m,sph_thick_m,foam_thick_m"
     header "$d/cavitation.csv" "t,sph_m2,foam_m2"
     # Both solvers reach the short term: a peak, a mean and a repro_rel at each ST
     for s in sph foam; do
@@ -35,6 +35,9 @@ for scene in impact-c1400 impact-c700; do
     done
     # Run-up at the end for both solvers, above the still-water level
     tail -n 1 "$d/runup.csv" | awk -F, '{ exit !($2 > 0.5 && $3 > 0.5) }' || fail "$d/runup.csv: no run-up above h0 at the end"
+    # and of water two cells thick, no higher than OpenFOAM's wet point
+    tail -n 1 "$d/runup.csv" | awk -F, '{ exit !($4 > 0.5 && $5 > 0.5 && $5 <= $3) }' \
+        || fail "$d/runup.csv: no two-thick run-up above h0 at the end, or one above the wet point"
     [ ! -e "$d/long_term.csv" ] || fail "$d/long_term.csv: an acoustic scene has no long-term table"
     for s in sph foam acoustic; do
         head -n 1 "$d/wall_pressure_$s.csv" | grep -q '^t,y=' || fail "$d/wall_pressure_$s.csv: no t,y=... header"
@@ -57,7 +60,7 @@ for scene in long-fr0.1 long-fr2.86; do
         [ "$n" -eq 1 ] || fail "$d/long_term.csv: no run-up and wall force for $s"
     done
     header "$d/energy.csv" "t,kinetic,potential,elastic,inflow,removed,dissipated"
-    header "$d/runup.csv" "t,sph_m,foam_m"
+    header "$d/runup.csv" "t,sph_m,foam_m,sph_thick_m,foam_thick_m"
     head -n 1 "$d/gauges.csv" | grep -q '^solver,t,x=' || fail "$d/gauges.csv: no solver,t,x=... header"
     [ ! -e "$d/very_short.csv" ] || fail "$d/very_short.csv: a long-term scene has no acoustic tables"
     pngs "$d" long_term energy flow_0.5
