@@ -18,10 +18,16 @@ struct CheckResult {
   bool pass = false;
 };
 
-/// \brief Compare the very_short.csv and wall_agreement.csv of each results
-///        folder against the tolerance file. Tolerance keys (all optional):
+/// \brief Compare the tables of each results folder against the tolerance
+///        file. Tolerance keys (all optional):
 ///        [very_short] sph, foam (|rel_err|), sph-foam (|p_sph - p_foam| / p_J at
-///        the same c0 and ST), st (the STs to check; default all); [wall_agreement.<window>] <pair> = { rms, peak }.
+///        the same c0 and ST), st (the STs to check; default all) on
+///        very_short.csv; [wall_agreement.<window>] <pair> = { rms, peak } on
+///        wall_agreement.csv; [short_term] impulse (wall_impulse.csv), runup
+///        (runup.csv, both definitions), mean (short_term.csv), SPH against
+///        OpenFOAM relative to OpenFOAM's, and mass (series_foam.csv,
+///        OpenFOAM's relative change); [long_term] h1, speed, force, runup
+///        (long_term.csv; a dam break's folder is judged on none of them).
 ///        A key with no row to check fails (missing data never passes).
 ///        Throws ReadError for a malformed tolerance file or table.
 [[nodiscard]] std::vector<CheckResult> check(const std::filesystem::path& tolerances,

@@ -229,7 +229,8 @@ struct Experiment {
   ExperimentName name = ExperimentName::none;
 };
 
-/// \brief A validated scene. Built only through `load` or `parse`.
+/// \brief A scene. `load` and `parse` build it validated; the tests also
+///        build raw ones field by field, which the solvers accept as given.
 struct Scene {
   std::string name;         ///< file stem, e.g. "impact-c1400"
   std::string source;       ///< where it was read from (a path, or a label for text)
