@@ -314,6 +314,15 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 namespace {
+/// runup.csv: both solvers' run-up, highest wet point and two thick, on one time grid.
+void write_runup_csv(const ShortTermSeries& S, const std::filesystem::path& dir) {
+  std::ostringstream rc;
+  rc << "t,sph_m,foam_m,sph_thick_m,foam_thick_m\n";
+  for (std::size_t i = 0; i < S.t.size(); ++i)
+    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "," << num(S.sph_runup_thick[i])
+       << "," << num(S.foam_runup_thick[i]) << "\n";
+  write_file(dir / "runup.csv", rc.str());
+}
 
 std::string wall_pressure_csv(const Record& r) {
   std::ostringstream o;
@@ -640,15 +649,11 @@ void write_acoustic_tables(const Tables& T, const std::filesystem::path& dir) {
   write_file(dir / "short_term.csv", st.str());
 
   const auto& S = T.short_series;
-  std::ostringstream rc, cv;
-  rc << "t,sph_m,foam_m,sph_thick_m,foam_thick_m\n";
+  write_runup_csv(S, dir);
+  std::ostringstream cv;
   cv << "t,sph_m2,foam_m2\n";
-  for (std::size_t i = 0; i < S.t.size(); ++i) {
-    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "," << num(S.sph_runup_thick[i])
-       << "," << num(S.foam_runup_thick[i]) << "\n";
+  for (std::size_t i = 0; i < S.t.size(); ++i)
     cv << num(S.t[i]) << "," << num(S.sph_area[i]) << "," << num(S.foam_area[i]) << "\n";
-  }
-  write_file(dir / "runup.csv", rc.str());
   write_file(dir / "cavitation.csv", cv.str());
 }
 
@@ -664,13 +669,7 @@ void write_long_term_tables(const Inputs& in, const Tables& T, const std::filesy
        << num(r.ct_s) << ",\"" << r.status << "\"\n";
   write_file(dir / "long_term.csv", lt.str());
 
-  const auto& S = T.short_series;
-  std::ostringstream rc;
-  rc << "t,sph_m,foam_m,sph_thick_m,foam_thick_m\n";
-  for (std::size_t i = 0; i < S.t.size(); ++i)
-    rc << num(S.t[i]) << "," << num(S.sph_runup[i]) << "," << num(S.foam_runup[i]) << "," << num(S.sph_runup_thick[i])
-       << "," << num(S.foam_runup_thick[i]) << "\n";
-  write_file(dir / "runup.csv", rc.str());
+  write_runup_csv(T.short_series, dir);
 
   if (const auto& E = T.energy) {
     std::ostringstream en;

@@ -14,3 +14,11 @@ foam_env() {
     . /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true  # its status means nothing
     set -u
 }
+# The prelude of a test of the suite's solver: skipped (77) where it was not
+# built; OpenFOAM's environment; tmp, a folder removed at exit.
+suite_solver_test() {
+    [ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
+    foam_env
+    tmp=$(mktemp -d)
+    trap 'rm -rf "$tmp"' EXIT
+}

@@ -10,10 +10,7 @@
 set -eu
 root=$1 here=$2
 . "$here/suite_solver.sh"
-[ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
-foam_env
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+suite_solver_test
 set_args=(--set physics.pressure_floor=true)
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/straight" --end 1.6e-4 "${set_args[@]}" > "$tmp/log.straight"
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/restart" --end 1e-4 "${set_args[@]}" > "$tmp/log.first"

@@ -7,10 +7,7 @@
 set -eu
 root=$1 here=$2
 . "$here/suite_solver.sh"
-[ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
-foam_env
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+suite_solver_test
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/own" --end 2e-4 > "$tmp/log.own"
 grep -q "^application *impactCompressibleInterFoam;" "$tmp/own/system/controlDict" ||
     { echo "Allrun did not run the suite's solver"; exit 1; }

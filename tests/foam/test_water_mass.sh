@@ -9,9 +9,7 @@
 set -eu
 root=$1 here=$2
 . "$here/suite_solver.sh"
-[ -n "$suite_solver" ] || { echo "impactCompressibleInterFoam not built (no OpenFOAM source): skipped"; exit 77; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+suite_solver_test
 "$root/foam_case/Allrun" "$here/coarse.toml" --out "$tmp/run" --end 0.01 \
     --set physics.pressure_floor=true --set geometry.height=1.0 > "$tmp/log"
 log=$tmp/run/log.impactCompressibleInterFoam

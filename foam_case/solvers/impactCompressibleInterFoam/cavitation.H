@@ -227,7 +227,7 @@ public:
     {
         if (!on_) return;
         scalarField& rho1 = water.rho().primitiveFieldRef();
-        const scalarField& rho2 = air.rho().primitiveFieldRef();
+        const scalarField& rho2 = air.rho().primitiveField();
         scalarField& psi1 =
             const_cast<volScalarField&>(water.psi()).primitiveFieldRef();
         scalarField& pc = p.primitiveFieldRef();
