@@ -89,7 +89,7 @@ TEST_P(HydrostaticTank, BedPressureOverAQuarterSecond) {
   c.fluid.g = g;
   c.physics.gravity = true;
   c.physics.density_diffusion = true;
-  c.sph.diffusion_hydrostatic = true;  // the plain Molteni-Colagrossi term drifts at rest (see README)
+  c.sph.diffusion_hydrostatic = true;  // the plain Molteni-Colagrossi term drifts at rest (Antuono et al. 2012)
   c.physics.viscosity = true;
   c.physics.lennard_jones = true;
   c.sph.lj_D = 5. * g * H;
@@ -300,7 +300,7 @@ INSTANTIATE_TEST_SUITE_P(Boundaries, WaterHammer,
 // the run file holds what the run saw.
 TEST(PaperScene, CoarseFieldPeakNearJoukowsky) {
   // The paper's scheme (front "none"): at 25 particles over the depth the
-  // Riemann dissipation smears the front to 0.89 p_J by 5e-4 s (see README).
+  // Riemann dissipation smears the front to 0.89 p_J by 5e-4 s (docs/performance.md).
   const auto s = paper_scene({"sph.d0=0.02", "run.end_time=5e-4", "run.snapshot_times=[3e-4, 5e-4]",
                               "sph.front=\"none\""});
   const auto dir = temp_dir("paper");
