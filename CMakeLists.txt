@@ -38,6 +38,7 @@ add_subdirectory(h5)
 add_subdirectory(compare)
 add_subdirectory(foam_case)
 add_subdirectory(sph)
+add_subdirectory(plan)
 
 if(IMPACT_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 # The speed/accuracy study (./Allrun --study), always built: bench/study.toml is its plan.
-add_executable(study study.cpp)
-target_link_libraries(study PRIVATE impact::compare impact::scene CLI11::CLI11 tomlplusplus::tomlplusplus
+add_executable(study study/main.cpp study/plan.cpp study/execute.cpp study/measure.cpp study/figures.cpp)
+target_link_libraries(study PRIVATE impact::compare impact::plan impact::scene CLI11::CLI11 tomlplusplus::tomlplusplus
   impact::warnings)
 target_compile_definitions(study PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACT_BUILD_DIR="${PROJECT_BINARY_DIR}")

@@ -1,6 +1,11 @@
-add_library(impact_compare src/reference.cpp src/record.cpp src/paper.cpp src/tables.cpp
-  src/figures.cpp src/long_term.cpp src/check.cpp src/summary.cpp src/foam_reader.cpp src/solvers.cpp
-  src/experiment.cpp)
+# By job: readers (one per solver), metrics (the references and every
+# table's figures), report (CSV, Markdown, figures, check, summary).
+add_library(impact_compare
+  src/readers/record.cpp src/readers/foam_reader.cpp
+  src/metrics/reference.cpp src/metrics/paper.cpp src/metrics/tables.cpp src/metrics/long_term.cpp
+  src/metrics/experiment.cpp
+  src/report/csv.cpp src/report/markdown.cpp src/report/figures.cpp src/report/check.cpp src/report/summary.cpp
+  src/solvers.cpp)
 add_library(impact::compare ALIAS impact_compare)
 target_include_directories(impact_compare PUBLIC include)
 target_compile_features(impact_compare PUBLIC cxx_std_20)

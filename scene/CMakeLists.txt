@@ -1,4 +1,4 @@
-add_library(impact_scene src/scene.cpp)
+add_library(impact_scene src/scene.cpp src/derived.cpp src/decisions.cpp)
 add_library(impact::scene ALIAS impact_scene)
 target_include_directories(impact_scene PUBLIC include)
 target_compile_features(impact_scene PUBLIC cxx_std_20)

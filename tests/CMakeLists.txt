@@ -1,10 +1,14 @@
 include(GoogleTest)
 
 # Unit tests of each room, one executable per room.
-add_executable(test_scene test_scene.cpp test_scene_bad_input.cpp)
+add_executable(test_scene test_scene.cpp test_scene_bad_input.cpp test_scene_decisions.cpp)
 target_link_libraries(test_scene PRIVATE impact::scene GTest::gtest_main impact::warnings)
 target_compile_definitions(test_scene PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_scene PROPERTIES LABELS unit)
+
+add_executable(test_plan test_plan.cpp)
+target_link_libraries(test_plan PRIVATE impact::plan impact::h5 GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_plan PROPERTIES LABELS unit)
 
 add_executable(test_sph_core test_kernel.cpp test_cell_list.cpp test_eos.cpp)
 target_link_libraries(test_sph_core PRIVATE impact::sph GTest::gtest_main impact::warnings)

@@ -17,15 +17,8 @@ namespace {
 
 std::string num(double v) { return number(v, 12); }
 
-int whole_cells(const scene::Scene& s, const std::string& key, double length, double dx) {
-  const double n = length / dx;
-  const long r = std::lround(n);
-  if (r < 1 || std::abs(n - static_cast<double>(r)) > 1e-6 * std::max(1., n)) {
-    throw scene::SceneError(s.source + ": " + key + " = " + num(length) +
-                            ": must be a whole multiple of [foam] cell = " + num(dx));
-  }
-  return static_cast<int>(r);
-}
+/// Cells over `length` (a whole multiple of dx: Scene::foam_refusal holds it).
+int whole_cells(double length, double dx) { return static_cast<int>(std::lround(length / dx)); }
 
 /// Rows above the fine region: the fewest rows that fill `length` exactly
 /// growing geometrically from dx (the first) by at most kMaxGrowth a row, to
@@ -57,32 +50,17 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   CaseNumbers c;
   const auto& g = s.geometry;
   c.incompressible = !s.physics.compressible;
-  if (s.physics.inflow && !c.incompressible) {
-    throw scene::SceneError(s.source + ": [physics] inflow = true: the compressibleInterFoam case has no "
-                            "inlet; an inflow runs with interFoam ([physics] compressible = false)");
-  }
-  const bool tank = g.tank();
-  if (tank && !c.incompressible) {
-    throw scene::SceneError(s.source + ": [geometry] back = \"wall\": the compressibleInterFoam case's back end "
-                            "is open; a tank runs with interFoam ([physics] compressible = false)");
-  }
-  if (c.incompressible && !s.physics.inflow && !tank) {
-    throw scene::SceneError(s.source + ": [physics] compressible = false: the interFoam case is the open "
-                            "channel fed at x = 0 ([physics] inflow = true) or a tank ([geometry] back = \"wall\")");
-  }
+  if (const std::string why = s.foam_refusal(); !why.empty()) throw scene::SceneError(why);
   c.dx = s.foam.cell;
-  c.nx = whole_cells(s, "[geometry] L", g.L, c.dx);
-  c.ny_water = whole_cells(s, "[geometry] h0", g.h0, c.dx);
-  (void)whole_cells(s, "[geometry] column", g.water_length(), c.dx);  // the initial water ends on a cell face
+  c.nx = whole_cells(g.L, c.dx);
+  c.ny_water = whole_cells(g.h0, c.dx);
   c.y_top = g.height;
   c.z_mid = 0.5 * c.dx;
   // Square cells up to y_fine; the incompressible case grades the rows above
   // the water and the bulk of its run-up.
-  const double grav = s.physics.gravity ? s.fluid.g : 0.;
-  const double fine_target =
-      grav > 0. ? g.h0 + std::max(g.h0, g.v0 * g.v0 / (2. * grav)) : std::numeric_limits<double>::infinity();
+  const double fine_target = s.foam_square_top();
   if (!c.incompressible || fine_target >= g.height * (1. - 1e-12)) {
-    c.ny_fine = whole_cells(s, "[geometry] height - h0", s.air_layer(), c.dx);
+    c.ny_fine = whole_cells(s.air_layer(), c.dx);
     c.y_fine = g.height;
   } else {
     c.ny_fine = static_cast<int>(std::ceil((fine_target - g.h0) / c.dx - 1e-9));
@@ -117,6 +95,7 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
     c.end_time = static_cast<double>(c.n_steps) * c.sample_interval;
     // The first step (it then adapts to [foam] courant): a tenth of the
     // Courant step of the inflow speed plus the wave speed sqrt(g h0).
+    const double grav = s.physics.gravity ? s.fluid.g : 0.;
     const double u = g.v0 + std::sqrt(grav * g.h0);
     c.dt = opt.dt > 0. ? opt.dt : 0.1 * std::min(c.sample_interval, s.foam.courant * c.dx / u);
     c.probe_every = 1;

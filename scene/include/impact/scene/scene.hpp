@@ -229,6 +229,21 @@ struct Experiment {
   ExperimentName name = ExperimentName::none;
 };
 
+/// What a scene is, and so which runs and tables it has.
+enum class Regime {
+  acoustic,   ///< [physics] compressible: the very short term, and the short term when the run reaches it
+  long_term,  ///< incompressible, an open channel fed at x = 0: the jet or the reflected bore
+  tank,       ///< incompressible, [geometry] back = "wall": a dam break
+};
+
+[[nodiscard]] const char* to_string(Regime r) noexcept;
+
+/// The short term's sampling times [s]: an acoustic run that reaches the
+/// first is a short-term run.
+inline constexpr double kShortTermTimes[] = {0.009, 0.010};
+/// A short-term run is repeated with v0 times this (repro_rel).
+inline constexpr double kReproFactor = 1.01;
+
 /// \brief A scene. `load` and `parse` build it validated; the tests also
 ///        build raw ones field by field, which the solvers accept as given.
 struct Scene {
@@ -285,6 +300,29 @@ struct Scene {
   [[nodiscard]] double sph_dt_estimate() const noexcept;
   /// Eulerian time step: foam.dt, or 0.3 cell / c0 when unset.
   [[nodiscard]] double foam_dt() const noexcept;
+
+  // The decisions every room takes from a scene (scene/src/decisions.cpp).
+  [[nodiscard]] Regime regime() const noexcept;
+  /// An acoustic run to kShortTermTimes[0] or later: it has the short-term
+  /// tables and runs a second time with v0 x kReproFactor.
+  [[nodiscard]] bool reaches_short_term() const noexcept;
+  /// The override of that second run, "geometry.v0=<v0 x kReproFactor>".
+  [[nodiscard]] std::string repro_override() const;
+  /// Why the OpenFOAM case cannot run this scene (the SPH can), or empty:
+  /// compressibleInterFoam has no inlet and an open back end; interFoam's
+  /// case is the inflow channel or a tank.
+  [[nodiscard]] std::string foam_refusal() const;
+  /// The top of the OpenFOAM case's square cells in an incompressible scene
+  /// (graded rows above): h0 + max(h0, v0^2 / 2g), the water and the bulk of
+  /// its run-up; infinite without gravity. A compressible case is square to
+  /// its top.
+  [[nodiscard]] double foam_square_top() const noexcept;
+  /// The overrides of a quick run (coarse resolutions): an acoustic scene at
+  /// d0 = 0.02 m and 0.025 m cells with its domain 0.8 m tall; a long-term
+  /// scene at 0.05 m to 0.5 s; a tank at the coarsest spacing that divides
+  /// its L, h0 and column (to 1e-7 m) and is at most a tenth of its column's
+  /// width and height, to half its end time, sampled every 1e-3 s.
+  [[nodiscard]] std::vector<std::string> quick_overrides() const;
 };
 
 /// \brief Read and validate a scene file, after applying "table.key=value"

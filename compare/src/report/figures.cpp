@@ -328,7 +328,7 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
 std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs::path& dir) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     throw std::runtime_error("gnuplot not found on PATH (Debian package gnuplot-nox): cannot draw the figures");
-  if (!in.scene.physics.compressible) return long_term_figures(in, t, dir);
+  if (in.scene.regime() != scene::Regime::acoustic) return long_term_figures(in, t, dir);
   const scene::Scene& s = in.scene;
   const double pJ = s.p_J(), tA = s.acoustic_time();
   const fs::path fig = dir / "figures", data = fig / "data";

@@ -61,8 +61,8 @@ LongTermRow long_term_row(const scene::Scene& s, const Record& r) {
   LongTermRow row;
   row.solver = r.solver;
   row.fr = s.froude();
-  const bool tank = G.tank();
-  row.regime = tank ? "dam break" : row.fr > 1. ? "jet" : "reflected bore";
+  const bool tank = s.regime() == scene::Regime::tank;
+  row.regime = tank ? scene::to_string(scene::Regime::tank) : row.fr > 1. ? "jet" : "reflected bore";
   row.ct_s = r.ct_s;
   const Bore b = tank ? Bore{kNaN, kNaN, kNaN, kNaN} : reflected_bore(G.h0, G.v0, s.fluid.g, s.fluid.rho0);
   row.h1_theory_m = b.h1;

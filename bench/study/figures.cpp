@@ -1,0 +1,175 @@
+/// \file figures.cpp
+/// \brief The study's figures (gnuplot) and study.md.
+#include "study.hpp"
+
+namespace impact::study {
+
+// ------------------------------------------------------------------ figures
+
+void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out) {
+  const fs::path data = out / "data";
+  fs::create_directories(data);
+  std::vector<std::string> panels;
+  for (const auto& name : kMetrics) {
+    bool any = false;
+    for (const char* solver : {"sph", "foam"}) {
+      const auto v = points(p, M, solver, name);
+      if (v.empty()) continue;
+      any = true;
+      std::ostringstream a, f;
+      for (const auto& x : v) a << x.ct << " " << std::max(x.err, 1e-5) << "\n";
+      for (const auto& x : front(v)) f << x.ct << " " << std::max(x.err, 1e-5) << "\n";
+      impact::compare::write_file(data / ("pareto_" + name + "_" + solver + ".dat"), a.str());
+      impact::compare::write_file(data / ("front_" + name + "_" + solver + ".dat"), f.str());
+    }
+    if (any) panels.push_back(name);
+  }
+  std::ostringstream g;
+  const int cols = 3, rows = std::max<int>(1, (static_cast<int>(panels.size()) + cols - 1) / cols);
+  g << "set terminal pngcairo size " << 480 * cols << "," << 400 * rows << " font ',10'\nset output 'pareto.png'\n"
+    << "set multiplot layout " << rows << "," << cols << " title 'Error against computing time (2 cores); lines: the non-dominated settings'\n"
+    << "set logscale xy\nset xlabel 'CT [s]'\nset ylabel '|error|'\nset grid\nset key top right\n"
+    << "set format y '%g'\nset termoption noenhanced\n";
+  for (const auto& name : panels) {
+    g << "set title '" << name << "'\nplot ";
+    bool first = true;
+    for (const char* solver : {"sph", "foam"}) {
+      if (!fs::exists(data / ("pareto_" + name + "_" + solver + ".dat"))) continue;
+      const char* c = impact::compare::solver_colour(solver);
+      g << (first ? "" : ", ") << "'data/pareto_" << name << "_" << solver << ".dat' w p pt 7 ps 1 lc rgb '" << c
+        << "' t '" << (std::string(solver) == "sph" ? "SPH" : "OpenFOAM") << "', 'data/front_" << name << "_" << solver
+        << ".dat' w l lw 2 lc rgb '" << c << "' notitle";
+      first = false;
+    }
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  impact::compare::write_file(out / "pareto.gp", g.str());
+  if (!panels.empty()) impact::compare::run_gnuplot(out / "pareto.gp");
+
+  // The stability map: one row per group, one column per value, coloured by outcome.
+  std::ostringstream d, s;
+  int row = 0, columns = 1;
+  std::string ytics;
+  for (const auto& G : p.groups) {
+    if (G.kind != "stability" || G.runs.empty()) continue;
+    int col = 0;
+    for (std::size_t k : G.runs) {
+      const auto w = outcome_word(M[k]);
+      const int code = w == "stable" ? 0 : w == "failed" ? 1 : w == "refused" ? 2 : w == "hung" ? 3 : 4;
+      d << col << " " << row << " " << code << " \"" << value_text(p.runs[k]) << "\"\n";
+      ++col;
+    }
+    columns = std::max(columns, col);
+    ytics += (ytics.empty() ? "" : ", ") + std::string("'") + G.name + "' " + std::to_string(row);
+    ++row;
+  }
+  impact::compare::write_file(data / "stability.dat", d.str());
+  s << "set terminal pngcairo size 1200," << 120 + 70 * row << " font ',10'\nset output 'stability.png'\n"
+    << "set title 'Stability map: each run of a sweep, in the order run'\n"
+    << "set ytics (" << ytics << ")\nset yrange [-0.7:" << row - 0.3 << "]\nset xrange [-0.7:" << columns - 0.3 << "]\nunset xtics\n"
+    << "set palette defined (0 '#2ca02c', 1 '#d62728', 2 '#ff7f0e', 3 '#9467bd', 4 '#bbbbbb')\nset cbrange [0:4]\n"
+    << "unset colorbox\nset key outside bottom horizontal\nset lmargin 22\nset termoption noenhanced\n"
+    << "plot 'data/stability.dat' u 1:2:3 w p pt 5 ps 5 lc palette notitle, '' u 1:2:4 w labels offset 0,-1.6 "
+       "font ',8' notitle";
+  const char* legend[] = {"ran to its end", "stopped by a check", "refused by the scene", "hung (a bug)",
+                          "not run (budget, or the sweep failed before)"};
+  for (int c = 0; c < 5; ++c)
+    s << ", NaN w p pt 5 ps 2 lc palette cb " << c << " t '" << legend[c] << "'";
+  s << "\n";
+  impact::compare::write_file(out / "stability.gp", s.str());
+  if (row > 0) impact::compare::run_gnuplot(out / "stability.gp");
+}
+
+// ------------------------------------------------------------------ study.md
+
+std::string pct(double e) { return fmt("%.2f %%", 100. * e); }
+
+void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream& conv, std::ostringstream& cost,
+              const fs::path& out, double planned_s, double spent_s) {
+  std::ostringstream o;
+  o << "# The speed/accuracy study\n\n";
+  int counts[6] = {0, 0, 0, 0, 0, 0};
+  for (const auto& m : M) {
+    const auto& s = m.outcome.state;
+    ++counts[s == "ok" ? 0 : s == "failed" ? 1 : s == "refused" ? 2 : s == "hung" ? 3 : s == "skipped" ? 4 : 5];
+  }
+  o << p.runs.size() << " runs planned, CT estimate " << fmt("%.0f", planned_s) << " s against a budget of "
+    << fmt("%.0f", p.budget_s) << " s; CT spent in this call " << fmt("%.0f", spent_s) << " s (runs kept from "
+    << "an earlier call cost nothing). Outcomes: " << counts[0] << " ok, " << counts[1] << " failed on a check, "
+    << counts[2] << " refused by the scene, " << counts[3] << " hung, " << counts[4] << " skipped (over budget), "
+    << counts[5] << " not run. CT is the wall-clock time of each solver command on 2 cores (SPH 2 threads, "
+    << "OpenFOAM 2 ranks, its mesh and set-up included).\n\n";
+  o << "Errors: `peak` = field peak at 0.84 h0/c0 / p_J - 1; `bed_plateau`, `bed_relief` = RMS of the bed probe "
+       "minus the acoustic series over 0.1-0.9 and 1.05-1.4 h0/c0 (each run's own c0), over p_J; `impulse_bed` = "
+       "bed-probe impulse over 0-0.01 s / P(y) - 1 (P, Cooker-Peregrine, is the incompressible limit: over 0.01 "
+       "s the acoustic impulse itself is above it); `impulse_wall` = the wall force's impulse over 0-0.01 s "
+       "(still water's hydrostatic part removed) / the integral of P over the depth - 1; `runup` = run-up at 0.01 s against the group's finest run (no "
+       "analytic reference); `jet_runup` = the largest run-up of the Fr = 2.86 jet against the group's finest run "
+       "(no analytic reference: the sheet leaves the wall's top corner at a speed the resolution sets); "
+       "`bore_h1`, `bore_speed`, `wall_force` = the Fr = 0.1 reflected bore against the "
+       "jump relation and rho0 g h1^2 / 2.\n\n";
+
+  o << "## Cheapest setting per accuracy level\n\n| metric | solver | within 1 % | within 3 % | within 10 % | "
+       "best measured |\n|---|---|---|---|---|---|\n";
+  for (const auto& name : kMetrics)
+    for (const char* solver : {"sph", "foam"}) {
+      const auto v = points(p, M, solver, name);
+      if (v.empty()) continue;
+      o << "| " << name << " | " << solver << " |";
+      for (double lim : {0.01, 0.03, 0.10}) {
+        const auto it = std::find_if(v.begin(), v.end(), [&](const Point& x) { return x.err <= lim; });
+        if (it == v.end()) o << " none |";
+        else o << " " << p.runs[it->run].group << ": " << p.runs[it->run].label << " (" << fmt("%.1f", it->ct) << " s, "
+               << pct(it->err) << ") |";
+      }
+      const auto best = std::min_element(v.begin(), v.end(), [](const Point& a, const Point& b) { return a.err < b.err; });
+      o << " " << p.runs[best->run].group << ": " << p.runs[best->run].label << " (" << fmt("%.1f", best->ct) << " s, "
+        << pct(best->err) << ") |\n";
+    }
+
+  o << "\n## Convergence (convergence.csv)\n\nOrder: slope of log |error| against log d0 (cell) over the "
+       "series; Richardson: from the metric's values at the three finest resolutions.\n\n"
+    << conv.str();
+  o << "\n## The cost of each term (cost.csv)\n\n" << cost.str();
+
+  o << "\n## Stability (stability.csv, stability.png)\n\n";
+  for (const auto& G : p.groups) {
+    if (G.kind != "stability" || G.runs.empty()) continue;
+    o << "- " << G.solver << " " << G.name << ":";
+    for (std::size_t k : G.runs) {
+      o << " " << value_text(p.runs[k]) << " " << outcome_word(M[k]);
+      if (M[k].outcome.state == "failed" || M[k].outcome.state == "hung") o << " (" << M[k].outcome.detail << ")";
+      o << ";";
+    }
+    o << "\n";
+  }
+
+  o << "\n## The OpenFOAM bed probe (scenes with at least 30 cells over h0)\n\nTarget: plateau within 2 %, relief "
+       "within 3 % RMS.\n\n| run | cells over h0 | CT [s] | plateau | relief | meets |\n|---|---|---|---|---|---|\n";
+  std::optional<std::size_t> cheapest;
+  for (std::size_t k = 0; k < p.runs.size(); ++k) {
+    const Run& r = p.runs[k];
+    if (r.solver != "foam" || r.kind != "trade" || M[k].outcome.state != "ok") continue;
+    std::optional<double> pl, re;
+    for (const auto& m : M[k].metrics) {
+      if (m.name == "bed_plateau") pl = m.error;
+      if (m.name == "bed_relief") re = m.error;
+    }
+    if (!pl || !re) continue;
+    const double n = r.cells_over_h0;
+    if (n < 29.5) continue;
+    const bool meets = *pl <= 0.02 && *re <= 0.03;
+    if (meets && (!cheapest || M[k].outcome.ct_s < M[*cheapest].outcome.ct_s)) cheapest = k;
+    o << "| " << r.group << ": " << r.label << " | " << fmt("%.0f", n) << " | " << fmt("%.1f", M[k].outcome.ct_s)
+      << " | " << pct(*pl) << " | " << pct(*re) << " | " << (meets ? "yes" : "no") << " |\n";
+  }
+  o << "\n" << (cheapest ? "Cheapest that meets it: " + p.runs[*cheapest].group + ": " + p.runs[*cheapest].label + " (" +
+                               fmt("%.1f", M[*cheapest].outcome.ct_s) + " s)."
+                         : std::string("No run meets it."))
+    << "\n";
+  impact::compare::write_file(out / "study.md", o.str());
+}
+
+
+}  // namespace impact::study

@@ -1,0 +1,165 @@
+/// \file study.cpp
+/// \brief The speed/accuracy study: runs both solvers over the knobs of a
+///        plan (bench/study.toml), measures each run against the analytic
+///        references, and writes the trade, the convergence orders, the cost
+///        of each physics term and the stability map.
+///
+///   study --plan FILE --out DIR [--quick] [--budget S] [--np N] [--dry-run]
+/// Exit: 0 done; 1 a run hung or a finished run could not be read (the
+/// tables are written all the same), or a run could not be started; 2 a bad
+/// command line; 4 a plan that cannot be read or makes no sense.
+///
+/// The whole budget is stated before the first run (a CT estimate per run
+/// from the scene's particle or cell count and its step estimate); runs
+/// beyond it are skipped and listed. A run already in DIR/runs/ with the same
+/// scene text and settings is kept. Each run is the solver's own command
+/// (`sph run`, foam_case/Allrun), so a run that fails is stopped by the
+/// solver's own checks; the study records which check fired and when. A run
+/// that neither finishes nor stops on a check is killed at 5 x its estimate
+/// + 2 min and recorded as "hung" (a bug of the solver, not a result).
+#include "study.hpp"
+
+using namespace impact::study;
+
+int main(int argc, char** argv) {
+  CLI::App app{"The speed/accuracy study of both solvers (see bench/study.toml)"};
+  std::string plan_file, out_dir;
+  bool quick = false;
+  std::optional<double> budget;
+  Tools tools;
+  app.add_option("--plan", plan_file, "The study plan (TOML)")->required();
+  app.add_option("--out", out_dir, "Results folder (runs/ and the tables)")->required();
+  app.add_flag("--quick", quick, "The plan's reduced grid and budget");
+  bool dry_run = false;
+  app.add_flag("--dry-run", dry_run, "State the plan and its budget, run nothing");
+  app.add_option("--budget", budget, "CT budget [s], instead of the plan's")->check(CLI::PositiveNumber);
+  app.add_option("--np", tools.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? impact::kExitOk : impact::kExitUsage;
+  }
+  const fs::path build = std::getenv("IMPACT_BUILD_DIR") ? fs::path(std::getenv("IMPACT_BUILD_DIR")) : fs::path(IMPACT_BUILD_DIR);
+  tools.sph = fs::absolute(build / "sph" / "sph");
+  tools.foam_allrun = fs::path(IMPACT_SOURCE_DIR) / "foam_case" / "Allrun";
+  impact::plan::catch_interrupts();
+  try {
+    const fs::path out = fs::absolute(out_dir);
+    fs::create_directories(out);
+    Plan p = read_plan(plan_file, out, quick, budget);
+    std::vector<Measured> M(p.runs.size());
+
+    // The budget, up front.
+    double planned = 0.;
+    std::printf("study: %zu runs (%s); CT estimate per run from particle/cell count x steps\n", p.runs.size(),
+                quick ? "quick" : "full");
+    std::printf("%-22s %-28s %-6s %10s  %s\n", "group", "run", "solver", "estimate", "plan");
+    for (std::size_t k = 0; k < p.runs.size(); ++k) {
+      const Run& r = p.runs[k];
+      std::string plan;
+      if (!r.refused.empty()) {
+        M[k].outcome = {"refused", 0., r.refused};
+        plan = "refused by the scene";
+      } else if (const Outcome o = read_outcome(r); o.state != "not run") {
+        M[k].outcome = o;
+        plan = "kept (" + o.state + ")";
+      } else if (planned + r.est_s > p.budget_s) {
+        M[k].outcome = {"skipped", 0., "estimate " + fmt("%.0f", r.est_s) + " s beyond the budget of " +
+                                           fmt("%.0f", p.budget_s) + " s"};
+        plan = "skipped (over budget)";
+      } else {
+        planned += r.est_s;
+        plan = "run";
+      }
+      std::printf("%-22s %-28s %-6s %8.0f s  %s\n", r.group.c_str(), r.label.c_str(), r.solver.c_str(), r.est_s,
+                  plan.c_str());
+    }
+    std::printf("study: budget %.0f s; runs to make: estimate %.0f s\n", p.budget_s, planned);
+    std::fflush(stdout);
+    if (dry_run) return impact::kExitOk;
+
+    // The runs, in plan order; a sweep stops at its first failure when asked.
+    const auto t0 = std::chrono::steady_clock::now();
+    double done_est = 0.;
+    int made = 0;
+    for (const auto& G : p.groups) {
+      bool failed_before = false;
+      for (std::size_t k : G.runs) {
+        const Run& r = p.runs[k];
+        if (failed_before && M[k].outcome.state != "refused") {
+          M[k].outcome = {"not run", 0., "the sweep failed at an earlier value"};
+          continue;
+        }
+        if (M[k].outcome.state == "not run") {
+          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double eta = done_est > 0. ? (planned - done_est) * el / done_est : planned - done_est;
+          std::printf("study: [%.0f s, ETA %.0f s] %s %s (%s, estimate %.0f s) ...", el, eta, r.group.c_str(),
+                      r.label.c_str(), r.solver.c_str(), r.est_s);
+          std::fflush(stdout);
+          M[k].outcome = execute(r, tools);
+          if (impact::plan::interrupted()) {
+            std::printf(" interrupted\nstudy: interrupted; the runs done are kept for the next call\n");
+            return impact::kExitFailed;
+          }
+          done_est += r.est_s;
+          ++made;
+          std::printf(" %s in %.1f s%s\n", M[k].outcome.state.c_str(), M[k].outcome.ct_s,
+                      M[k].outcome.state == "ok" ? "" : (": " + M[k].outcome.detail).c_str());
+          std::fflush(stdout);
+        }
+        const auto& st = M[k].outcome.state;
+        if (G.until_failure && (st == "failed" || st == "hung" || st == "refused")) failed_before = true;
+      }
+    }
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    // Metrics of every finished run.
+    for (std::size_t k = 0; k < p.runs.size(); ++k) {
+      if (M[k].outcome.state != "ok" || p.runs[k].kind == "stability") continue;
+      try {
+        M[k].metrics = measure(p.runs[k]);
+      } catch (const std::exception& e) {
+        M[k].measure_error = e.what();
+      }
+    }
+    relative_metrics(p, M);
+
+    std::ostringstream conv_md, cost_md;
+    impact::compare::write_file(out / "trade.csv", trade_csv(p, M));
+    impact::compare::write_file(out / "convergence.csv", convergence_csv(p, M, conv_md));
+    impact::compare::write_file(out / "cost.csv", cost_csv(p, M, cost_md));
+    impact::compare::write_file(out / "stability.csv", stability_csv(p, M));
+    {
+      std::ostringstream o;
+      o << "group,run,solver,kind,estimate_s,ct_s,state,detail,dir\n";
+      for (std::size_t k = 0; k < p.runs.size(); ++k) {
+        const Run& r = p.runs[k];
+        o << csv_quote(r.group) << "," << csv_quote(r.label) << "," << r.solver << "," << r.kind << ","
+          << number(r.est_s, 4) << "," << number(M[k].outcome.ct_s, 4) << "," << M[k].outcome.state << ","
+          << csv_quote(M[k].outcome.detail) << "," << csv_quote(fs::relative(r.dir, out).string()) << "\n";
+      }
+      impact::compare::write_file(out / "runs.csv", o.str());
+    }
+    figures(p, M, out);
+    study_md(p, M, conv_md, cost_md, out, planned, spent);
+    int hung = 0, unreadable = 0;
+    for (const auto& m : M) {
+      hung += m.outcome.state == "hung";
+      unreadable += !m.measure_error.empty();
+    }
+    std::printf("study: %d runs made in %.0f s; %s/study.md, trade.csv, pareto.png, convergence.csv, cost.csv, "
+                "stability.csv, stability.png written\n", made, spent, out.c_str());
+    if (hung || unreadable) {
+      std::fprintf(stderr, "study: %d run(s) hung and %d finished run(s) could not be read (see runs.csv)\n", hung,
+                   unreadable);
+      return impact::kExitFailed;
+    }
+    return impact::kExitOk;
+  } catch (const PlanError& e) {
+    std::fprintf(stderr, "study: %s\n", e.what());
+    return impact::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "study: %s\n", e.what());
+    return impact::kExitFailed;
+  }
+}

@@ -1,0 +1,134 @@
+/// \file runner.cpp
+#include "impact/plan/runner.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace impact::plan {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_signal(int) { g_interrupted = true; }
+
+int open_out(const std::filesystem::path& p, bool append) {
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
+  if (fd < 0) throw std::runtime_error(p.string() + ": cannot be written: " + std::strerror(errno));
+  return fd;
+}
+
+void write_all(int fd, const char* b, ssize_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, b, static_cast<std::size_t>(n));
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return;
+    }
+    b += w;
+    n -= w;
+  }
+}
+
+}  // namespace
+
+void catch_interrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool interrupted() noexcept { return g_interrupted; }
+
+Exit run_local(const Launch& l) {
+  if (l.argv.empty()) throw std::runtime_error("run_local: an empty command line");
+  const bool one_file = l.err == l.out;
+  const int out = open_out(l.out, false);
+  const int err = one_file ? out : open_out(l.err, false);
+  int pipe_fd[2] = {-1, -1};
+  if (l.echo_err && ::pipe2(pipe_fd, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  std::fflush(nullptr);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::dup2(out, 1);
+    ::dup2(l.echo_err ? pipe_fd[1] : err, 2);
+    std::vector<char*> a;
+    for (const auto& s : l.argv) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    ::execvp(a[0], a.data());
+    std::fprintf(stderr, "cannot run %s: %s\n", a[0], std::strerror(errno));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  if (l.echo_err) ::close(pipe_fd[1]);
+  Exit x;
+  int status = 0;
+  bool done = false;
+  // Copies what the child wrote to its standard error; false when nothing
+  // came within timeout_ms or the pipe has closed.
+  const auto drain = [&](int timeout_ms) {
+    if (!l.echo_err || pipe_fd[0] < 0) {
+      if (timeout_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+      return false;
+    }
+    pollfd p{pipe_fd[0], POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return false;
+    char b[4096];
+    const ssize_t n = ::read(pipe_fd[0], b, sizeof b);
+    if (n > 0) {
+      write_all(err, b, n);
+      write_all(2, b, n);
+      return true;
+    }
+    if (n == 0 || errno != EINTR) {
+      ::close(pipe_fd[0]);
+      pipe_fd[0] = -1;
+    }
+    return false;
+  };
+  while (!done) {
+    drain(100);
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      done = true;
+      break;
+    }
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (el > l.limit_s || g_interrupted) {
+      x.killed = !g_interrupted;
+      x.interrupted = g_interrupted;
+      ::kill(-pid, SIGTERM);
+      for (int k = 0; k < 50 && ::waitpid(pid, &status, WNOHANG) != pid; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      ::kill(-pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+  }
+  while (drain(50)) {
+  }
+  if (pipe_fd[0] >= 0) ::close(pipe_fd[0]);
+  x.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (done && WIFEXITED(status)) x.code = WEXITSTATUS(status);
+  if (!one_file) ::close(err);
+  ::close(out);
+  return x;
+}
+
+}  // namespace impact::plan
