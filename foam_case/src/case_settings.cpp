@@ -1,7 +1,7 @@
 /// \file case_settings.cpp
 /// \brief Scene -> caseSettings.
 #include "case_settings.hpp"
-#include "case_schema.hpp"
+#include "impact/foam/case_schema.hpp"
 
 #include "impact/scene/format.hpp"
 #include "impact/scene/resources.hpp"
@@ -234,7 +234,7 @@ std::string compressible_settings(const scene::Scene& s, const CaseNumbers& c) {
   put("zMid", num(c.z_mid), "mid-thickness plane [m]");
   put("nx", std::to_string(c.nx), "");
   put("ny", std::to_string(c.ny), "");
-  put("nCells", std::to_string(static_cast<long>(c.nx) * c.ny), "");
+  put(schema::key::nCells, std::to_string(static_cast<long>(c.nx) * c.ny), "");
   o << "\n// Time\n";
   put(schema::key::deltaT, num(c.dt), "fixed time step [s]");
   put("nSteps", std::to_string(c.n_steps), "");
@@ -303,7 +303,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   put("v0", num(g.v0), "inflow velocity and initial velocity toward the wall [m/s]");
   put("L", num(g.L), "channel length; inlet (or a tank's back wall) at x = 0, wall face at x = L [m]");
   put("column", num(g.water_length()), "the water initially fills 0 <= x <= column, 0 <= y <= h0 [m]");
-  put("back", scene::to_string(g.back), "[geometry] back: x = 0 is the open inlet (open) or a wall (wall)");
+  put(schema::key::back, scene::to_string(g.back), "[geometry] back: x = 0 is the open inlet (open) or a wall (wall)");
   put("backPatch", g.tank() ? "wall" : "patch", "the mesh type of the two x = 0 patches");
   put("rho0", num(f.rho0), "water density [kg/m3]");
   put("nu", num(f.nu), "kinematic viscosity of the water [m2/s]");
@@ -338,12 +338,12 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
     put("airGrading", "1", "square cells up to the top");
   }
   put("ny", std::to_string(c.ny), "");
-  put("nCells", std::to_string(static_cast<long>(c.nx) * c.ny), "");
+  put(schema::key::nCells, std::to_string(static_cast<long>(c.nx) * c.ny), "");
   d.list(schema::key::yEdges, c.y_edges, "y of the cell edges of a column [m]");
   o << "\n// Time: adaptive step; every function object samples at whole\n"
        "// sampleInterval (the step adapts to land on them)\n";
   put(schema::key::deltaT, num(c.dt), "first time step [s]");
-  put("maxCo", num(s.foam.courant), "[foam] courant");
+  put(schema::key::maxCo, num(s.foam.courant), "[foam] courant");
   put("maxAlphaCo", num(s.foam.courant), "[foam] courant");
   solution(d, s);
   put(schema::key::sampleInterval, num(c.sample_interval), "[probes] interval [s]");
@@ -376,7 +376,7 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
            next_column, c.z_mid);
   d.points("cellProbeLocations", "in the water next to the wall (probes)", inside, c.z_mid);
   d.list(schema::key::gaugeX, s.probes.gauges, "[probes] gauges: water depth = integral of alpha.water dy [m]");
-  d.list("gaugeCellX", c.gauge_x, "the centre of the column of cells each gauge reads [m]");
+  d.list(schema::key::gaugeCellX, c.gauge_x, "the centre of the column of cells each gauge reads [m]");
   d.points("gaugeLocations", "the cell centres of each gauge's column, gauge by gauge", gauges, c.z_mid);
   o << "\n// One surfaces function object per snapshot, active for the one step\n"
        "// that lands on the snapshot time (system/snapshotSurfaces is the template)\n";

@@ -37,3 +37,10 @@ target_compile_definitions(test_foam_reader PRIVATE
 gtest_add_tests(TARGET test_foam_reader TEST_LIST _foam_reader_tests)
 set_tests_properties(${_foam_reader_tests} PROPERTIES
   LABELS "compare;foam" FIXTURES_REQUIRED compare_foam SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# HDF5 round trips: the h5 layer, and a run written by the solver read back.
+add_executable(test_run_file_roundtrip test_run_file_roundtrip.cpp)
+target_link_libraries(test_run_file_roundtrip PRIVATE impact::compare impact::sph impact::h5 GTest::gtest_main
+  impact::warnings)
+target_compile_definitions(test_run_file_roundtrip PRIVATE COARSE_SCENE="${_coarse}")
+gtest_discover_tests(test_run_file_roundtrip PROPERTIES LABELS compare ENVIRONMENT OMP_NUM_THREADS=1)

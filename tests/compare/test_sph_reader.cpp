@@ -55,7 +55,7 @@ TEST(SphReader, ReadsATinyRun) {
   for (const auto* f : {&r.p_max, &r.p_max_x, &r.p_max_y, &r.wall_force})
     EXPECT_EQ(f->size(), r.t.size());
   EXPECT_GT(r.steps, 0);
-  EXPECT_GE(r.ct_s, 0.);
+  EXPECT_GT(r.ct_s, 0.);  // a run takes time (the round trip, test_run_file_roundtrip, checks the value)
   // Computing time at each sample: never decreasing, within the run's CT.
   ASSERT_EQ(r.ct.size(), r.t.size());
   for (std::size_t i = 1; i < r.ct.size(); ++i) EXPECT_GE(r.ct[i], r.ct[i - 1]);

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "case_schema.hpp"
+#include "impact/foam/case_schema.hpp"
 
 namespace schema = impact::foam::schema;
 

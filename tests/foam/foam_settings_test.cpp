@@ -96,7 +96,8 @@ TEST_P(PaperScene, CaseSettingsCarryTheSceneNumbers) {
   EXPECT_EQ(number(e, "wallRamp"), s.foam.wall_ramp_cells * s.foam.cell);
   // Fixed time step and end time: whole steps, within half a step of the scene.
   const double dt = number(e, "deltaT");
-  expect_rel(dt, s.foam_dt());
+  if (s.foam.dt > 0.) expect_rel(dt, s.foam.dt);
+  else expect_rel(dt, 0.3 * s.foam.cell / s.fluid.c0);  // [foam] dt unset: Courant 0.3 at the sound speed
   const double n = number(e, "nSteps");
   expect_rel(number(e, "endTime"), n * dt);
   EXPECT_LE(std::abs(number(e, "endTime") - s.run.end_time), 0.5 * dt);

@@ -18,6 +18,7 @@ inline constexpr const char* endTime = "endTime";        ///< [s]
 inline constexpr const char* zThick = "zThick";          ///< slab thickness [m]
 inline constexpr const char* probeEvery = "probeEvery";  ///< time steps between probe samples
 inline constexpr const char* cell = "cell";              ///< square cell size [m]
+inline constexpr const char* nCells = "nCells";          ///< cells of the mesh (the fields' length)
 inline constexpr const char* snapshotTimes = "snapshotTimes";          ///< list [s]
 inline constexpr const char* snapshotFunctions = "snapshotFunctions";  ///< dictionary of snapshot<k>
 inline constexpr const char* pMin = "pMin";                  ///< lowest absolute pressure [Pa]
@@ -34,6 +35,9 @@ inline constexpr const char* ddtScheme = "ddtScheme";      ///< the default ddt 
 inline constexpr const char* sampleInterval = "sampleInterval";  ///< run time between samples of every function object [s]
 inline constexpr const char* yEdges = "yEdges";                  ///< list: y of the cell edges of a column, bed to top [m]
 inline constexpr const char* gaugeX = "gaugeX";                  ///< list: x of the water-depth gauges [m]
+inline constexpr const char* gaugeCellX = "gaugeCellX";  ///< list: x of the centre of the column of cells each gauge reads [m]
+inline constexpr const char* maxCo = "maxCo";            ///< the adaptive step's Courant number
+inline constexpr const char* back = "back";              ///< [geometry] back: open | wall
 }  // namespace key
 
 /// A function object of system/sampling and the file it writes in
