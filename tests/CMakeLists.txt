@@ -29,7 +29,7 @@ add_executable(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE impact::compare GTest::gtest_main impact::warnings)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)
 
-add_executable(test_sph_physics test_sph_physics.cpp)
+add_executable(test_sph_physics test_sph_physics.cpp test_sph_run.cpp)
 target_link_libraries(test_sph_physics PRIVATE impact::sph impact::compare impact::h5
   GTest::gtest_main impact::warnings)
 target_compile_definitions(test_sph_physics PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -138,4 +139,28 @@ TEST(Runner, KilledPastItsLimitWithItsChildren) {
   EXPECT_EQ(x.code, -1);
   EXPECT_GE(x.wall_s, 0.5);
   EXPECT_LT(x.wall_s, 20.);
+}
+
+TEST(Runner, LauncherNames) {
+  EXPECT_EQ(plan::launcher_kind("local"), plan::Launcher::Kind::local);
+  EXPECT_EQ(plan::launcher_kind("slurm"), plan::Launcher::Kind::slurm);
+  EXPECT_THROW((void)plan::launcher_kind("pbs"), std::invalid_argument);
+}
+
+// Without a Slurm controller sbatch refuses the job: the runner says so with
+// sbatch's own message instead of passing it off as the run's exit status.
+TEST(Runner, RefusedSubmissionIsAnError) {
+  const fs::path d = test::temp_dir("runner-slurm");
+  write(d / "slurm.conf", "ClusterName=none\nSlurmctldHost=localhost\nSlurmctldPort=1\n");
+  ::setenv("SLURM_CONF", (d / "slurm.conf").c_str(), 1);
+  plan::Launcher how;
+  how.kind = plan::Launcher::Kind::slurm;
+  const plan::Launch l{{"true"}, d / "o", d / "e", false, 30.};
+  try {
+    (void)plan::run(l, how);
+    ADD_FAILURE() << "no error from a refused submission";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sbatch"), std::string::npos) << e.what();
+  }
+  ::unsetenv("SLURM_CONF");
 }

@@ -34,7 +34,7 @@ Outcome read_outcome(const Run& r) {
   return o;
 }
 
-Outcome execute(const Run& r, const Tools& tools) {
+Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how) {
   fs::remove_all(r.dir);
   fs::create_directories(r.dir);
   const std::vector<std::string> argv = impact::plan::command(spec(r), tools);
@@ -44,7 +44,20 @@ Outcome execute(const Run& r, const Tools& tools) {
     cmd << "\n";
   }
   const double limit = 5. * r.est_s + 120.;
-  const impact::plan::Exit x = impact::plan::run_local({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit});
+  impact::plan::Launcher where = how;
+  if (r.solver == "foam") {  // the case's MPI ranks, one core each
+    where.tasks = tools.np;
+    where.cpus_per_task = 1;
+  }
+  impact::plan::Exit x;
+  try {
+    x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit}, where);
+  } catch (const std::runtime_error& e) {  // the launcher refused the job: the run did not start
+    Outcome o;
+    o.state = "failed";
+    o.detail = e.what();
+    return o;
+  }
   const int rc = x.code;
   Outcome o;
   o.ct_s = x.wall_s;

@@ -19,6 +19,8 @@
 /// + 2 min and recorded as "hung" (a bug of the solver, not a result).
 #include "study.hpp"
 
+#include <thread>
+
 using namespace impact::study;
 
 int main(int argc, char** argv) {
@@ -34,6 +36,12 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", dry_run, "State the plan and its budget, run nothing");
   app.add_option("--budget", budget, "CT budget [s], instead of the plan's")->check(CLI::PositiveNumber);
   app.add_option("--np", tools.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
+  std::string launcher_name = "local";
+  std::vector<std::string> slurm_args;
+  app.add_option("--launcher", launcher_name, "Where the runs run: local (child processes) or slurm (one sbatch job per run)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  app.add_option("--slurm-arg", slurm_args, "A further sbatch option for every job (e.g. --partition=compute); repeatable")
+      ->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,6 +51,10 @@ int main(int argc, char** argv) {
   tools.sph = fs::absolute(build / "sph" / "sph");
   tools.foam_allrun = fs::path(IMPACT_SOURCE_DIR) / "foam_case" / "Allrun";
   impact::plan::catch_interrupts();
+  impact::plan::Launcher launcher;
+  launcher.kind = impact::plan::launcher_kind(launcher_name);
+  launcher.extra = slurm_args;
+  launcher.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     const fs::path out = fs::absolute(out_dir);
     fs::create_directories(out);
@@ -96,7 +108,7 @@ int main(int argc, char** argv) {
           std::printf("study: [%.0f s, ETA %.0f s] %s %s (%s, estimate %.0f s) ...", el, eta, r.group.c_str(),
                       r.label.c_str(), r.solver.c_str(), r.est_s);
           std::fflush(stdout);
-          M[k].outcome = execute(r, tools);
+          M[k].outcome = execute(r, tools, launcher);
           if (impact::plan::interrupted()) {
             std::printf(" interrupted\nstudy: interrupted; the runs done are kept for the next call\n");
             return impact::kExitFailed;

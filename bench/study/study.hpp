@@ -125,7 +125,7 @@ Plan read_plan(const fs::path& file, const fs::path& out, bool quick, std::optio
 /// A run's recorded outcome when its stamp matches ("not run" otherwise).
 Outcome read_outcome(const Run& r);
 /// Makes the run (the solver's own command) and records its outcome.
-Outcome execute(const Run& r, const Tools& tools);
+Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how);
 
 /// A finished run's figures against their references.
 std::vector<Metric> measure(const Run& r);

@@ -1,11 +1,13 @@
 /// \file conduct_main.cpp
-/// \brief `conduct SCENE --out DIR --root ROOT --build BUILD [--quick] [--np N] [--rerun] [--sph-only] [--since EPOCH]`:
+/// \brief `conduct SCENE --out DIR --root ROOT --build BUILD [--quick] [--np N] [--rerun] [--sph-only]
+///        [--launcher local|slurm] [--slurm-arg ARG]... [--since EPOCH]`:
 ///        the main job's work on one scene. It runs the SPH and the OpenFOAM
 ///        case (and, for a run that reaches the short term, each again with
 ///        v0 x 1.01), keeps a run whose complete output was made from the
 ///        same scene text and overrides, then writes the scene's tables and
 ///        figures with compare. `./Allrun` calls it once per scene.
 ///        Exit codes: impact/scene/exit_codes.hpp.
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -61,9 +64,9 @@ struct StageFailed {
   fs::path log;
 };
 
-/// Runs `l`, a stage of the job; throws StageFailed naming the stage and its log.
-void must_run(const plan::Launch& l, const std::string& name, const fs::path& log) {
-  const plan::Exit x = plan::run_local(l);
+/// Runs `l`, a stage of the job, where `how` says; throws StageFailed naming the stage and its log.
+void must_run(const plan::Launch& l, const std::string& name, const fs::path& log, const plan::Launcher& how = {}) {
+  const plan::Exit x = plan::run(l, how);
   if (x.code != kExitOk) throw StageFailed{name, log};
 }
 
@@ -71,6 +74,7 @@ struct Options {
   fs::path scene, out, root, build;
   bool quick = false, rerun = false, sph_only = false;
   int np = 1;
+  plan::Launcher launcher;  ///< where the solvers run (compare runs here)
 };
 
 /// One solver run of the scene: kept when up to date, made otherwise.
@@ -90,7 +94,12 @@ void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options&
     plan::clear_stamp(r);
     stage(name + ": " + label);
   }
-  must_run({plan::command(r, tools), log_out, log_err, true}, name + ": " + label, log_err);
+  plan::Launcher how = o.launcher;
+  if (r.solver == plan::Solver::foam) {  // the case's MPI ranks, one core each
+    how.tasks = tools.np;
+    how.cpus_per_task = 1;
+  }
+  must_run({plan::command(r, tools), log_out, log_err, true}, name + ": " + label, log_err, how);
   plan::write_stamp(r, st);
 }
 
@@ -180,12 +189,19 @@ int main(int argc, char** argv) {
   app.add_option("--np", o.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
   app.add_flag("--rerun", o.rerun, "Run again even where a complete, up-to-date run is present");
   app.add_flag("--sph-only", o.sph_only, "Skip the OpenFOAM runs");
+  std::string launcher = "local";
+  app.add_option("--launcher", launcher, "Where the solvers run: local or slurm (one sbatch job per run)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  app.add_option("--slurm-arg", o.launcher.extra, "A further sbatch option for every job; repeatable")
+      ->allow_extra_args(false);
   app.add_option("--since", since, "Start of the job (seconds since the epoch) for the stage lines' clock");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
+  o.launcher.kind = plan::launcher_kind(launcher);
+  o.launcher.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   g_since = since > 0 ? static_cast<std::time_t>(since) : std::time(nullptr);
   o.out = fs::absolute(o.out);
   plan::catch_interrupts();

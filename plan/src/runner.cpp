@@ -15,6 +15,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <thread>
+#include <fstream>
+#include <sstream>
 
 namespace impact::plan {
 
@@ -129,6 +131,79 @@ Exit run_local(const Launch& l) {
   if (!one_file) ::close(err);
   ::close(out);
   return x;
+}
+
+Launcher::Kind launcher_kind(const std::string& name) {
+  if (name == "local") return Launcher::Kind::local;
+  if (name == "slurm") return Launcher::Kind::slurm;
+  throw std::invalid_argument("--launcher " + name + ": expected local or slurm");
+}
+
+namespace {
+
+/// A word for a bash command line, single-quoted.
+std::string quoted(const std::string& w) {
+  std::string o = "'";
+  for (char c : w) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::ostringstream b;
+  b << f.rdbuf();
+  return b.str();
+}
+
+std::atomic<unsigned> g_jobs{0};
+
+Exit run_slurm(const Launch& l, const Launcher& how) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(l.out).parent_path();
+  const std::string stem = l.out.filename().string();
+  const std::string name = "impact-" + std::to_string(::getpid()) + "-" + std::to_string(g_jobs++);
+  const fs::path script = dir / (stem + ".sbatch");
+  {
+    std::ofstream f(script);
+    f << "#!/bin/bash\n# " << name << "\nexec";
+    for (const auto& a : l.argv) f << " " << quoted(a);
+    f << "\n";
+    if (!f) throw std::runtime_error(script.string() + ": cannot be written");
+  }
+  std::vector<std::string> argv{"sbatch",
+                                "--parsable",
+                                "--wait",
+                                "--job-name=" + name,
+                                "--output=" + fs::absolute(l.out).string(),
+                                "--error=" + fs::absolute(l.err).string(),
+                                "--chdir=" + fs::current_path().string(),
+                                "--ntasks=" + std::to_string(how.tasks),
+                                "--cpus-per-task=" + std::to_string(how.cpus_per_task)};
+  argv.insert(argv.end(), how.extra.begin(), how.extra.end());
+  argv.push_back(script.string());
+  const fs::path sub_out = dir / (stem + ".sbatch.out"), sub_err = dir / (stem + ".sbatch.err");
+  Launch submit{argv, sub_out, sub_err, false, l.limit_s};
+  Exit x = run_local(submit);
+  if (x.killed || x.interrupted) {
+    Launch cancel{{"scancel", "--name=" + name}, dir / (stem + ".scancel.out"), dir / (stem + ".scancel.err")};
+    (void)run_local(cancel);
+    return x;
+  }
+  // sbatch --wait exits with the job's status; a refused submission leaves
+  // no job id on its standard output and says why on its error.
+  if (x.code != 0 && text_of(sub_out).find_first_of("0123456789") == std::string::npos) {
+    std::string why = text_of(sub_err);
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    throw std::runtime_error("sbatch refused the job " + name + ": " + (why.empty() ? "no message" : why));
+  }
+  if (l.echo_err) std::fputs(text_of(l.err).c_str(), stderr);
+  return x;
+}
+
+}  // namespace
+
+Exit run(const Launch& l, const Launcher& how) {
+  return how.kind == Launcher::Kind::slurm ? run_slurm(l, how) : run_local(l);
 }
 
 }  // namespace impact::plan

@@ -2,14 +2,16 @@
 # ./Allrun --study --quick in a temporary folder: the study's tables and
 # figures exist with their columns; every run that did not finish names the
 # check that stopped it; the convergence series gives an order; a second
-# call keeps every run. Arguments: repository root, build folder.
+# call keeps every run. Arguments: repository root, build folder, and the
+# results folder (kept for regression_study_slurm, which compares with it).
 set -eu
-root=$1 build=$2
+root=$1 build=$2 keep=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --np 2 --out "$tmp/r" > "$tmp/study.log" 2>&1 \
+rm -rf "$keep"
+IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --np 2 --out "$keep" > "$tmp/study.log" 2>&1 \
     || { tail -n 30 "$tmp/study.log"; exit 1; }
-s="$tmp/r/study"
+s="$keep/study"
 fail() { echo "FAIL: $*"; exit 1; }
 header() { [ "$(head -n 1 "$1")" = "$2" ] || fail "$1: header '$(head -n 1 "$1")', expected '$2'"; }
 header "$s/trade.csv" "solver,scene,knob,value,ct_s,metric,error,status"

@@ -33,6 +33,25 @@ struct Exit {
 /// executed exits 127 with a message in its standard error.
 [[nodiscard]] Exit run_local(const Launch& l);
 
+/// \brief Where a run runs: here, as a child process (`local`), or as a
+///        Slurm batch job (`slurm`: one job per run, `sbatch --wait`, the
+///        job's standard output and error into the Launch's files; an
+///        OpenFOAM run's MPI ranks are the job's tasks).
+struct Launcher {
+  enum class Kind { local, slurm } kind = Kind::local;
+  int tasks = 1;                    ///< slurm: --ntasks (the MPI ranks)
+  int cpus_per_task = 1;            ///< slurm: --cpus-per-task (the SPH's threads)
+  std::vector<std::string> extra;   ///< slurm: further sbatch options (partition, account, ...)
+};
+
+/// "local" or "slurm" (the command lines' --launcher); throws std::invalid_argument otherwise.
+[[nodiscard]] Launcher::Kind launcher_kind(const std::string& name);
+
+/// Runs `l` where `how` says. A Slurm job is submitted and waited for; past
+/// the limit or on an interrupt it is cancelled (scancel). Throws
+/// std::runtime_error when sbatch refuses the job, with its message.
+[[nodiscard]] Exit run(const Launch& l, const Launcher& how);
+
 /// SIGINT and SIGTERM set a flag that run_local reads (it then stops the
 /// child's process group) instead of ending this process at once.
 void catch_interrupts();
