@@ -1,10 +1,10 @@
 /// \file case_schema_test.cpp
 /// \brief The OpenFOAM template keeps the schema's names literally: every
 ///        function object the reader relies on is a dictionary of
-///        system/sampling, controlDict pulls in the sampling and the snapshot
-///        functions, and Allrun writes the COMPLETE marker the reader parses;
-///        the same for the incompressible files (incompressible/), which
-///        Allrun lays over the template when caseSettings' solver says so.
+///        system/sampling, and controlDict pulls in the sampling and the
+///        snapshot functions; the same for the incompressible files
+///        (incompressible/), which Allrun lays over the template when
+///        caseSettings' solver says so.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -65,16 +65,8 @@ TEST(CaseSchema, SolutionDictionariesReadTheSceneSettings) {
   }
 }
 
-TEST(CaseSchema, AllrunRunsTheSolverCaseSettingsNames) {
-  const std::string allrun = text_of("foam_case/Allrun");
-  EXPECT_NE(allrun.find(std::string("$1 == \"") + schema::key::solver + "\""), std::string::npos);
-  EXPECT_NE(allrun.find(std::string(schema::incompressible_solver) + ")"), std::string::npos);
-  EXPECT_NE(allrun.find("$template/incompressible/"), std::string::npos);
-}
-
-TEST(CaseSchema, AllrunWritesTheCompleteMarker) {
-  const std::string allrun = text_of("foam_case/Allrun");
-  EXPECT_NE(allrun.find(std::string("> ") + schema::complete), std::string::npos);
-  EXPECT_NE(allrun.find(std::string(schema::complete_ct) + " %s s\\n" + schema::complete_ranks + " %s"),
-            std::string::npos);
-}
+// foam_case/Allrun's use of the schema is tested by what it does, not by
+// its text: the interFoam case runs from caseSettings' solver
+// (test_case_inflow: the reader finds "interFoam, ... 1 rank"), and COMPLETE
+// gives the reader its CT and ranks (test_foam_reader: ", 2 ranks" of the
+// parallel case; the reader refuses a case without COMPLETE).
