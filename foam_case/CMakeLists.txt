@@ -12,6 +12,10 @@ target_include_directories(impact_foam_settings PUBLIC src)
 target_compile_features(impact_foam_settings PUBLIC cxx_std_20)
 target_link_libraries(impact_foam_settings PUBLIC impact::scene impact::foam_schema PRIVATE impact::warnings)
 
+# case-value DICT KEY...: caseSettings' entries for the case's scripts.
+add_executable(case-value src/case_value_main.cpp)
+target_link_libraries(case-value PRIVATE impact::foam_schema impact::scene impact::warnings)
+
 add_executable(foam-settings src/foam_settings_main.cpp)
 target_link_libraries(foam-settings PRIVATE impact::foam_settings CLI11::CLI11 impact::warnings)
 

@@ -44,7 +44,8 @@ gtest_discover_tests(case_schema_test PROPERTIES LABELS unit)
 # The OpenFOAM log checks on hand-made logs (bash and awk only).
 add_test(NAME foam_check_log
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_log.sh ${_impact_root})
-set_tests_properties(foam_check_log PROPERTIES LABELS unit)
+set_tests_properties(foam_check_log PROPERTIES LABELS unit
+  ENVIRONMENT "IMPACT_CASE_VALUE=$<TARGET_FILE:case-value>")
 
 # The incompressible case (interFoam, the inlet at x = 0): Allrun on the tiny
 # long-term scene (about 10 s), then the physics of the run and the reader's

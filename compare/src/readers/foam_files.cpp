@@ -1,6 +1,8 @@
 /// \file foam_files.cpp
 #include "foam_files.hpp"
 
+#include "impact/foam/case_dict.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -23,19 +25,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 /// The words of one line: split at whitespace, parentheses removed.
-std::vector<std::string> words(std::string_view line) {
-  std::vector<std::string> w(1);
-  for (const char c : line) {
-    if (c == '(' || c == ')') continue;
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      if (!w.back().empty()) w.emplace_back();
-    } else {
-      w.back() += c;
-    }
-  }
-  if (w.back().empty()) w.pop_back();
-  return w;
-}
+std::vector<std::string> words(std::string_view line) { return foam::dict_words(line); }
 
 /// The whole word as a number, or nothing.
 std::optional<double> number(std::string_view s) {
@@ -218,15 +208,11 @@ const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows,
 
 /// Scalar entries 'key value;' of an OpenFOAM dictionary (first one of each key).
 Entries entries(const fs::path& f) {
-  std::ifstream in(f);
-  if (!in) throw ReadError(f.string() + ": missing or unreadable");
-  std::map<std::string, std::string, std::less<>> e;
-  for (std::string s; std::getline(in, s);) {
-    const std::vector<std::string> w = words(s.substr(0, s.find("//")));
-    if (w.size() == 2 && w[1].size() > 1 && w[1].back() == ';')
-      e.emplace(w[0], w[1].substr(0, w[1].size() - 1));
+  try {
+    return foam::read_entries(f);
+  } catch (const foam::DictError& e) {
+    throw ReadError(e.what());
   }
-  return e;
 }
 double get(const Entries& e, std::string_view key,
            const fs::path& f) {
@@ -239,23 +225,20 @@ double get(const Entries& e, std::string_view key,
 /// The numbers of a one-line list entry 'key (a b c);' of an OpenFOAM
 /// dictionary (the first line whose first word is key).
 std::vector<double> list_entry(const fs::path& f, std::string_view key) {
-  std::ifstream in(f);
-  if (!in) throw ReadError(f.string() + ": missing or unreadable");
-  for (std::string s; std::getline(in, s);) {
-    std::vector<std::string> w = words(s.substr(0, s.find("//")));
-    if (w.empty() || w[0] != key) continue;
-    std::vector<double> v;
-    for (std::size_t i = 1; i < w.size(); ++i) {
-      std::string x = w[i];
-      if (!x.empty() && x.back() == ';') x.pop_back();
-      if (x.empty()) continue;
-      const auto n = number(x);
-      if (!n) throw ReadError(f.string() + ": " + std::string(key) + ": '" + x + "' is not a number");
-      v.push_back(*n);
-    }
-    return v;
+  std::optional<std::vector<std::string>> w;
+  try {
+    w = foam::read_list(f, key);
+  } catch (const foam::DictError& e) {
+    throw ReadError(e.what());
   }
-  throw ReadError(f.string() + ": no list " + std::string(key));
+  if (!w) throw ReadError(f.string() + ": no list " + std::string(key));
+  std::vector<double> v;
+  for (const std::string& x : *w) {
+    const auto n = number(x);
+    if (!n) throw ReadError(f.string() + ": " + std::string(key) + ": '" + x + "' is not a number");
+    v.push_back(*n);
+  }
+  return v;
 }
 
 /// The internal field of an ASCII volScalarField file ("uniform v" gives n copies).

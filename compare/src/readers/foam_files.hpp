@@ -64,7 +64,7 @@ const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows,
                                    const std::string& what);
 
 /// Scalar entries 'key value;' of an OpenFOAM dictionary (first one of each key).
-using Entries = std::map<std::string, std::string, std::less<>>;
+using Entries = std::map<std::string, std::string, std::less<>>;  ///< foam::DictEntries
 Entries entries(const fs::path& f);
 /// The entry as a number; ReadError naming the file and the key without one.
 double get(const Entries& e, std::string_view key, const fs::path& f);

@@ -1,0 +1,75 @@
+/// \file case_dict.hpp
+/// \brief The one reader of caseSettings (and of any OpenFOAM dictionary's
+///        one-line entries): scalar entries `key value;` and one-line lists
+///        `key (a b c);`. compare's reader and the case's scripts (through
+///        `case-value`) both read the dictionary with it.
+#pragma once
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace impact::foam {
+
+/// A dictionary that cannot be read, or an entry that is not what it should be.
+struct DictError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The words of one line: split at whitespace, parentheses removed.
+inline std::vector<std::string> dict_words(std::string_view line) {
+  std::vector<std::string> w(1);
+  for (const char c : line) {
+    if (c == '(' || c == ')') continue;
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      if (!w.back().empty()) w.emplace_back();
+    } else {
+      w.back() += c;
+    }
+  }
+  if (w.back().empty()) w.pop_back();
+  return w;
+}
+
+using DictEntries = std::map<std::string, std::string, std::less<>>;
+
+/// Scalar entries `key value;` (the first of each key; `//` comments dropped).
+inline DictEntries read_entries(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  if (!in) throw DictError(f.string() + ": missing or unreadable");
+  DictEntries e;
+  for (std::string s; std::getline(in, s);) {
+    const std::vector<std::string> w = dict_words(s.substr(0, s.find("//")));
+    if (w.size() == 2 && w[1].size() > 1 && w[1].back() == ';') e.emplace(w[0], w[1].substr(0, w[1].size() - 1));
+  }
+  return e;
+}
+
+/// The words of a one-line list entry `key (a b c);` (the first line whose
+/// first word is key), or nothing when there is none.
+inline std::optional<std::vector<std::string>> read_list(const std::filesystem::path& f, std::string_view key) {
+  std::ifstream in(f);
+  if (!in) throw DictError(f.string() + ": missing or unreadable");
+  for (std::string s; std::getline(in, s);) {
+    std::vector<std::string> w = dict_words(s.substr(0, s.find("//")));
+    if (w.empty() || w[0] != key) continue;
+    std::vector<std::string> v;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      std::string x = w[i];
+      if (!x.empty() && x.back() == ';') x.pop_back();
+      if (!x.empty()) v.push_back(x);
+    }
+    return v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace impact::foam
