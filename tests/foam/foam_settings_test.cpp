@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "case_settings.hpp"
+#include "impact/foam/case_dict.hpp"
 #include "impact/scene/exit_codes.hpp"
 #include "impact/scene/scene.hpp"
 
@@ -22,39 +23,33 @@ namespace {
 using impact::foam::case_settings;
 namespace scene = impact::scene;
 
-/// Top-level "key value;" entries of an OpenFOAM dictionary text (comments,
-/// sub-dictionaries and multi-line lists are skipped).
-std::map<std::string, std::string> entries(const std::string& text) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto c = line.find("//");
-    if (c != std::string::npos) line.resize(c);
-    const auto semi = line.find(';');
-    if (semi == std::string::npos || line.empty() || line[0] == ' ') continue;
-    std::istringstream ls(line.substr(0, semi));
-    std::string key, rest, word;
-    ls >> key;
-    while (ls >> word) rest += (rest.empty() ? "" : " ") + word;
-    out[key] = rest;
+/// A generated dictionary, read with the suite's one reader of caseSettings
+/// (impact/foam/case_dict.hpp), as compare and the case's scripts read it.
+struct Dict {
+  std::string text;
+  /// The scalar entry `key value;` as written (throws when absent).
+  [[nodiscard]] std::string at(const std::string& key) const {
+    std::istringstream in(text);
+    const auto e = impact::foam::parse_entries(in);
+    const auto it = e.find(key);
+    if (it == e.end()) throw std::runtime_error("caseSettings has no " + key);
+    return it->second;
   }
-  return out;
-}
+  [[nodiscard]] bool contains(const std::string& key) const {
+    std::istringstream in(text);
+    return impact::foam::parse_entries(in).contains(key);
+  }
+};
+Dict entries(const std::string& text) { return {text}; }
 
-double number(const std::map<std::string, std::string>& e, const std::string& key) {
-  const auto it = e.find(key);
-  if (it == e.end()) throw std::runtime_error("caseSettings has no " + key);
-  return std::stod(it->second);
-}
+double number(const Dict& d, const std::string& key) { return std::stod(d.at(key)); }
 
-std::vector<double> list(const std::map<std::string, std::string>& e, const std::string& key) {
-  std::string s = e.at(key);
-  for (char& ch : s)
-    if (ch == '(' || ch == ')') ch = ' ';
-  std::istringstream in(s);
+std::vector<double> list(const Dict& d, const std::string& key) {
+  std::istringstream in(d.text);
+  const auto w = impact::foam::parse_list(in, key);
+  if (!w) throw std::runtime_error("caseSettings has no list " + key);
   std::vector<double> v;
-  for (double x; in >> x;) v.push_back(x);
+  for (const auto& x : *w) v.push_back(std::stod(x));
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -41,23 +42,25 @@ inline std::vector<std::string> dict_words(std::string_view line) {
 
 using DictEntries = std::map<std::string, std::string, std::less<>>;
 
-/// Scalar entries `key value;` (the first of each key; `//` comments dropped).
-inline DictEntries read_entries(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  if (!in) throw DictError(f.string() + ": missing or unreadable");
+/// Entries `key value;` of a dictionary's text, the value's words joined by
+/// one space (`ddtScheme CrankNicolson 0.9;`; a one-line list's numbers
+/// without its parentheses); the first of each key, `//` comments dropped.
+inline DictEntries parse_entries(std::istream& in) {
   DictEntries e;
   for (std::string s; std::getline(in, s);) {
     const std::vector<std::string> w = dict_words(s.substr(0, s.find("//")));
-    if (w.size() == 2 && w[1].size() > 1 && w[1].back() == ';') e.emplace(w[0], w[1].substr(0, w[1].size() - 1));
+    if (w.size() < 2 || w.back().back() != ';') continue;
+    std::string v;
+    for (std::size_t i = 1; i < w.size(); ++i) v += (i > 1 ? " " : "") + w[i];
+    v.pop_back();  // the ';'
+    if (!v.empty()) e.emplace(w[0], v);
   }
   return e;
 }
 
 /// The words of a one-line list entry `key (a b c);` (the first line whose
 /// first word is key), or nothing when there is none.
-inline std::optional<std::vector<std::string>> read_list(const std::filesystem::path& f, std::string_view key) {
-  std::ifstream in(f);
-  if (!in) throw DictError(f.string() + ": missing or unreadable");
+inline std::optional<std::vector<std::string>> parse_list(std::istream& in, std::string_view key) {
   for (std::string s; std::getline(in, s);) {
     std::vector<std::string> w = dict_words(s.substr(0, s.find("//")));
     if (w.empty() || w[0] != key) continue;
@@ -70,6 +73,20 @@ inline std::optional<std::vector<std::string>> read_list(const std::filesystem::
     return v;
   }
   return std::nullopt;
+}
+
+/// parse_entries of a file.
+inline DictEntries read_entries(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  if (!in) throw DictError(f.string() + ": missing or unreadable");
+  return parse_entries(in);
+}
+
+/// parse_list of a file.
+inline std::optional<std::vector<std::string>> read_list(const std::filesystem::path& f, std::string_view key) {
+  std::ifstream in(f);
+  if (!in) throw DictError(f.string() + ": missing or unreadable");
+  return parse_list(in, key);
 }
 
 }  // namespace impact::foam
