@@ -208,15 +208,21 @@ string(REGEX REPLACE "4e-06 .*" "" short "${minmax}")
 file(WRITE ${WORK}/foam/stops-short/${pp}/pressureMinMax/0/fieldMinMax.dat "${short}")
 expect_foam_refused("OpenFOAM series that stops short" stops-short
   "${pp}/pressureMinMax: truncated, ends at t = 3e-06 s, the run's endTime is 1e-05 s")
-expect_exit("missing tables" ${EXIT_BAD_INPUT} "very_short.csv: cannot open"
+expect_exit("results folder without its scene" ${EXIT_BAD_INPUT} "empty/scene.toml: missing"
   ${COMPARE} check --tolerances ${SRC}/scenes/targets.toml ${WORK}/empty)
+file(MAKE_DIRECTORY ${WORK}/no-tables)
+configure_file(${SRC}/tests/foam/coarse.toml ${WORK}/no-tables/scene.toml COPYONLY)
+expect_exit("missing tables" ${EXIT_BAD_INPUT} "very_short.csv: cannot open"
+  ${COMPARE} check --tolerances ${SRC}/scenes/targets.toml ${WORK}/no-tables)
 expect_exit("missing tolerance file" ${EXIT_BAD_INPUT} "no-such-tol.toml"
   ${COMPARE} check --tolerances ${WORK}/no-such-tol.toml ${WORK})
 file(WRITE ${WORK}/bad-tol.toml "[nope]\nsph = 0.1\n")
 expect_exit("bad tolerance file" ${EXIT_BAD_INPUT} "bad-tol.toml: unknown table \\[nope\\]"
   ${COMPARE} check --tolerances ${WORK}/bad-tol.toml ${WORK})
-expect_exit("summary without tables" ${EXIT_BAD_INPUT} "very_short.csv: cannot open"
+expect_exit("summary of a folder without its scene" ${EXIT_BAD_INPUT} "empty/scene.toml: missing"
   ${COMPARE} summary ${WORK}/empty --out ${WORK}/summary)
+expect_exit("summary without tables" ${EXIT_BAD_INPUT} "very_short.csv: cannot open"
+  ${COMPARE} summary ${WORK}/no-tables --out ${WORK}/summary)
 
 if(EXISTS ${WORK}/out OR EXISTS ${WORK}/summary/REPORT.md)
   message(FATAL_ERROR "a refused command wrote results")
@@ -224,6 +230,7 @@ endif()
 
 # compare check on a table: 0 within the tolerance, 1 naming the row outside.
 file(MAKE_DIRECTORY ${WORK}/tables)
+configure_file(${SRC}/tests/foam/coarse.toml ${WORK}/tables/scene.toml COPYONLY)
 file(WRITE ${WORK}/tables/very_short.csv "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\nsph,1400,0.0003,15400000,14000000,0.1,\n")
 file(WRITE ${WORK}/loose.toml "[very_short]\nsph = 0.2\n")
 file(WRITE ${WORK}/tight.toml "[very_short]\nsph = 0.05\n")

@@ -136,6 +136,7 @@ sph-foam = { rms = 0.001 }
 TEST(Check, RefusesAMalformedToleranceFileNamingIt) {
   const fs::path dir = temp_dir("bad");
   write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\n");
+  fs::copy_file(IMPACT_SOURCE_DIR "/tests/foam/coarse.toml", dir / "scene.toml");  // an acoustic scene's folder
   write(dir / "syntax.toml", "[very_short]\nsph = = 0.1\n");
   write(dir / "unknown.toml", "[very_short]\nsph_typo = 0.1\n");
   write(dir / "negative.toml", "[very_short]\nsph = -0.1\n");
@@ -150,6 +151,19 @@ TEST(Check, RefusesAMalformedToleranceFileNamingIt) {
   write(dir / "ok.toml", "[very_short]\nsph = 0.1\n");
   write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\nsph,1400,0.0003,1\n");
   EXPECT_THROW((void)compare::check(dir / "ok.toml", {dir}), compare::ReadError);  // truncated row
+  fs::remove_all(dir);
+}
+
+TEST(Check, RefusesAFolderWithoutItsScene) {
+  const fs::path dir = temp_dir("noscene");
+  write(dir / "very_short.csv", "solver,c0,st,peak_pa,pj_pa,rel_err,ct_s\n");
+  write(dir / "tol.toml", "[very_short]\nsph = 0.1\n");
+  try {
+    (void)compare::check(dir / "tol.toml", {dir});
+    ADD_FAILURE() << "a folder without scene.toml was checked";
+  } catch (const compare::ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "scene.toml").string()), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 

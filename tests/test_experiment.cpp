@@ -375,6 +375,9 @@ TEST(Experiment, ReportAndCheckOfADamBreakFolder) {
   std::ofstream(tank / "long_term.csv") << head << "sph,0,dam break,0.1,,,,,,,,1,\"ok\"\nfoam,0,dam break,0.3,,,,,,,,1,\"ok\"\n";
   std::ofstream(jet / "long_term.csv") << head << "sph,3,jet,0.1,,,,,,,,1,\"ok\"\nfoam,3,jet,0.3,,,,,,,,1,\"ok\"\n";
   for (const fs::path& p : {tank, jet}) std::ofstream(p / "runs.csv") << "solver,scene,settings,ct_s,steps,source\n";
+  // the scenes the folders were made from (compare report writes them): a tank, a jet
+  fs::copy_file(IMPACT_SOURCE_DIR "/scenes/dambreak-martin-moyce.toml", tank / "scene.toml");
+  fs::copy_file(IMPACT_SOURCE_DIR "/scenes/long-fr2.86.toml", jet / "scene.toml");
   std::ofstream(tank / "dam_break.csv")
       << compare::dam_break_csv({{"sph", "front_T", 3., 2.6, 2.51, 2.6 / 2.51 - 1., "ok"}});
   std::ofstream(d / "targets.toml") << "[long_term]\nrunup = 0.15\nh1 = 0.03\n";

@@ -216,6 +216,19 @@ std::string fmt_row(const fs::path& dir, const std::string& table, const std::st
 
 }  // namespace
 
+scene::Scene results_scene(const fs::path& dir) {
+  const fs::path f = dir / "scene.toml";
+  std::ifstream in(f, std::ios::binary);
+  if (!in) throw ReadError(f.string() + ": missing (compare report writes it beside the tables)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return scene::parse(text.str(), f.string(), dir.filename().string());
+  } catch (const scene::SceneError& e) {
+    throw ReadError(f.string() + ": not the scene of a results folder: " + e.what());
+  }
+}
+
 std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs::path>& dirs) {
   const Tolerances tol = read_tolerances(tolerances);
   std::vector<CheckResult> out;
@@ -224,9 +237,11 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
   };
 
   for (const fs::path& dir : dirs) {
-    // A long-term scene's folder has long_term.csv and none of the acoustic
-    // tables: each table of tolerances applies to the folders that have it.
-    const bool long_term = fs::exists(dir / "long_term.csv");
+    // A long-term scene's or a tank's folder has long_term.csv and none of
+    // the acoustic tables: each table of tolerances applies to the folders
+    // that have it.
+    const scene::Regime regime = results_scene(dir).regime();
+    const bool long_term = regime != scene::Regime::acoustic;
     if (!long_term && !tol.very_short.empty()) {
       const Csv c = read_csv(dir / "very_short.csv");
       auto selected = [&](double st) {
@@ -342,8 +357,7 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
       const Csv c = read_csv(dir / "long_term.csv");
       auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
       // A dam break is held to its experiment (dam_break.csv), not to these.
-      bool dam_break = false;
-      for (const auto& r : c.rows) dam_break = dam_break || r[c.col("regime")] == "dam break";
+      const bool dam_break = regime == scene::Regime::tank;
       for (const auto& [k, lim] : dam_break ? decltype(tol.long_term){} : tol.long_term) {
         if (k == "runup") {
           double a = std::nan(""), b = std::nan("");

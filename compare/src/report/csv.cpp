@@ -145,6 +145,7 @@ void write_long_term_tables(const Inputs& in, const Tables& T, const std::filesy
 
 void write_tables(const Inputs& in, const Tables& T, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
+  write_file(dir / "scene.toml", in.scene.text);  // the scene as it ran: check and summary read its regime
   if (in.scene.regime() == scene::Regime::acoustic) write_acoustic_tables(T, dir);
   else write_long_term_tables(in, T, dir);
 

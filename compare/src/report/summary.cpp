@@ -40,8 +40,8 @@ void write_summary(const std::vector<fs::path>& dirs, const fs::path& out, const
   };
   std::vector<Scene> scenes;
   for (const fs::path& d : dirs) {
-    // An acoustic scene has the very-short and short-term tables, a long-term scene long_term.csv.
-    const bool acoustic = !fs::exists(d / "long_term.csv");
+    // An acoustic scene has the very-short and short-term tables, a long-term scene or a tank long_term.csv.
+    const bool acoustic = results_scene(d).regime() == scene::Regime::acoustic;
     auto table = [&](const char* name, bool here) { return here ? read_csv(d / name) : Csv{}; };
     Scene s{d.filename().string(), d, table("very_short.csv", acoustic), table("wall_agreement.csv", acoustic),
             table("short_term.csv", acoustic), table("long_term.csv", !acoustic), read_csv(d / "runs.csv"), {}};

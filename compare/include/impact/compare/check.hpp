@@ -4,6 +4,8 @@
 ///        may sit from the references and from the other solver.
 #pragma once
 
+#include "impact/scene/scene.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -46,5 +48,11 @@ struct Csv {
 };
 /// Read a CSV file written by the suite (quoted fields may hold commas).
 [[nodiscard]] Csv read_csv(const std::filesystem::path& file);
+
+/// The scene a results folder was made from: its `scene.toml`, the scene's
+/// text as it ran (overrides applied), which `compare report` writes beside
+/// the tables. Its regime says which tables the folder has. Throws ReadError
+/// naming the folder when the file is missing or not a valid scene.
+[[nodiscard]] scene::Scene results_scene(const std::filesystem::path& dir);
 
 }  // namespace impact::compare
