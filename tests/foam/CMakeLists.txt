@@ -62,7 +62,7 @@ set_tests_properties(foam_case_inflow_run PROPERTIES
   TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
 add_executable(test_case_inflow test_case_inflow.cpp)
-target_link_libraries(test_case_inflow PRIVATE impact::compare GTest::gtest_main impact::warnings)
+target_link_libraries(test_case_inflow PRIVATE impact::compare impact::foam_schema GTest::gtest_main impact::warnings)
 target_compile_definitions(test_case_inflow PRIVATE
   INFLOW_RUN_DIR="${_inflow_run}" INFLOW_SCENE="${_inflow_scene}" NEEDS_SH="${_impact_root}/tests/needs.sh")
 gtest_add_tests(TARGET test_case_inflow TEST_LIST _inflow_tests)

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "impact/foam/case_dict.hpp"
 #include "impact/compare/foam_reader.hpp"
 #include "impact/compare/reference.hpp"
 #include "impact/scene/scene.hpp"
@@ -76,18 +77,14 @@ double mean(const std::vector<double>& t, const std::vector<double>& f, double t
   return n ? s / n : NAN;
 }
 
-/// The numbers of a one-line caseSettings list.
+/// The numbers of a one-line caseSettings list, read with the suite's one
+/// caseSettings reader.
 std::vector<double> settings_list(const fs::path& cs, const std::string& key) {
-  std::ifstream in(cs);
-  for (std::string s; std::getline(in, s);) {
-    if (s.rfind(key + " ", 0) != 0) continue;
-    const auto a = s.find('('), b = s.find(')');
-    std::istringstream l(s.substr(a + 1, b - a - 1));
-    std::vector<double> v;
-    for (double x; l >> x;) v.push_back(x);
-    return v;
-  }
-  return {};
+  const auto w = impact::foam::read_list(cs, key);
+  std::vector<double> v;
+  if (w)
+    for (const auto& x : *w) v.push_back(std::stod(x));
+  return v;
 }
 
 /// A copy of the run to damage.
