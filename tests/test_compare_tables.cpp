@@ -1,7 +1,9 @@
 /// \file test_compare_tables.cpp
-/// \brief The tables and the regression check: a run that reproduces the
-///        references exactly shows no difference, a run off by a known amount
-///        shows that amount, and `check` passes the one and names the other.
+/// \brief The tables and the regression check: a closed-form run (the wall
+///        at Joukowsky) agrees with the acoustic series on the bed plateau,
+///        before the free surface is heard, and not after the relief; its
+///        impulse is p_J times the window; a run off by a known amount shows
+///        that amount; `check` passes the one and names the other.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,6 +39,31 @@ compare::Record ideal_run(const scene::Scene& s, const std::string& solver, doub
   return r;
 }
 
+/// A closed-form run: the wall holds Joukowsky at every probe for the whole
+/// run (p_J above the hydrostatic pressure), its field peak p_J times `peak`.
+/// Causality makes it the strip's solution at height y until the free
+/// surface's rarefaction arrives there, t = (h0 - y) / c0; after that the
+/// strip relieves and this run does not.
+compare::Record joukowsky_run(const scene::Scene& s, const std::string& solver, double peak) {
+  compare::Record r;
+  r.solver = solver;
+  r.source = "built in the test";
+  r.settings = "closed form";
+  r.heights = s.probes.heights;
+  r.probe.assign(r.heights.size(), {});
+  const auto n = static_cast<std::size_t>(std::llround(s.run.end_time / s.probes.interval));
+  for (std::size_t i = 0; i <= n; ++i) {
+    r.t.push_back(static_cast<double>(i) * s.probes.interval);
+    for (std::size_t k = 0; k < r.heights.size(); ++k) r.probe[k].push_back(s.p_J() + s.hydrostatic(r.heights[k]));
+  }
+  r.p_max.assign(r.t.size(), peak * s.p_J());
+  r.p_max_x.assign(r.t.size(), s.geometry.L);
+  r.p_max_y.assign(r.t.size(), 0.);
+  r.wall_force.assign(r.t.size(), 0.);
+  r.ct_s = 1.;
+  return r;
+}
+
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("impact-tables-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
@@ -48,9 +75,9 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p) << tex
 
 }  // namespace
 
-TEST(Tables, IdealRunsAgreeWithTheReferencesAndEachOther) {
+TEST(Tables, JoukowskyRunsAgainstTheReferencesAndEachOther) {
   const scene::Scene s = strip();
-  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.03));
+  const auto in = compare::make_inputs(s, "strip", joukowsky_run(s, "sph", 1.), joukowsky_run(s, "foam", 1.03));
   const auto T = compare::make_tables(in);
   int sph_rows = 0;
   for (const auto& r : T.very_short) {
@@ -66,14 +93,23 @@ TEST(Tables, IdealRunsAgreeWithTheReferencesAndEachOther) {
   EXPECT_EQ(sph_rows, 2);
   ASSERT_EQ(T.wall_agreement.size(), 9u);  // 3 pairs x 3 windows
   for (const auto& r : T.wall_agreement) {
-    EXPECT_LT(r.rms_rel, 1e-12) << r.pair << " " << r.window;
     EXPECT_GT(r.samples, 10) << r.pair << " " << r.window;
+    if (r.pair == "sph-foam") {
+      EXPECT_LT(r.rms_rel, 1e-12) << r.window;  // the same wall pressure
+    } else if (r.window == "plateau") {
+      // 0.1-0.9 h0/c0 at the bed probe: before the surface is heard there
+      EXPECT_LT(r.rms_rel, 2e-3) << r.pair;
+    } else if (r.window == "relief") {
+      // 1.05-1.4 h0/c0: the strip has relieved, the closed-form run has not
+      EXPECT_GT(r.rms_rel, 0.05) << r.pair;
+    }
   }
-  // The impulse columns integrate the same series the same way.
+  // The impulse at each probe: the constant p_J over the window, hydrostatic part removed.
   for (const auto& r : T.impulse) {
-    ASSERT_TRUE(r.sph && r.foam);
-    EXPECT_NEAR(*r.sph, r.acoustic, 1e-9 * std::abs(r.acoustic));
     EXPECT_NEAR(r.cooker_peregrine, compare::pressure_impulse(r.y, 0.5, 1000., 10.), 1e-9);
+    if (!std::isfinite(r.y)) continue;  // the whole wall: from the wall force, 0 in these runs
+    ASSERT_TRUE(r.sph && r.foam);
+    EXPECT_NEAR(*r.sph, s.p_J() * r.window_s, 1e-6 * s.p_J() * r.window_s) << r.y;
   }
   // The runs end at 1 ms: the short-term rows say so instead of inventing a value.
   for (const auto& r : T.short_term)
