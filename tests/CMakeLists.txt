@@ -82,4 +82,4 @@ foreach(_h IN LISTS _impact_headers)
 endforeach()
 add_library(impact_header_check OBJECT ${_header_sources})
 target_link_libraries(impact_header_check PRIVATE impact::sph impact::compare impact::scene impact::h5
-  impact::foam_settings impact::warnings)
+  impact::foam_settings impact::plan impact::warnings)

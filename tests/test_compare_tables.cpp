@@ -24,19 +24,24 @@ namespace {
 /// The coarse paper-like scene of the OpenFOAM tests (h0 0.5, v0 10, L 4, c0 1400).
 scene::Scene strip() { return scene::load(IMPACT_SOURCE_DIR "/tests/foam/coarse.toml", {}, "strip"); }
 
-/// A run that is the acoustic series itself, its field peak p_J times `peak`.
-compare::Record ideal_run(const scene::Scene& s, const std::string& solver, double peak) {
-  const compare::Inputs ref = compare::make_inputs(s, "strip", std::nullopt, std::nullopt);
-  compare::Record r = ref.acoustic;
+/// A run of the test's own making: its field peak p_J times `peak` at the
+/// wall's foot, no wall force, CT 1 s.
+compare::Record made_run(compare::Record r, const scene::Scene& s, const std::string& solver,
+                         const std::string& settings, double peak) {
   r.solver = solver;
   r.source = "built in the test";
-  r.settings = "ideal";
+  r.settings = settings;
   r.p_max.assign(r.t.size(), peak * s.p_J());
   r.p_max_x.assign(r.t.size(), s.geometry.L);
   r.p_max_y.assign(r.t.size(), 0.);
   r.wall_force.assign(r.t.size(), 0.);
   r.ct_s = 1.;
   return r;
+}
+
+/// A run that is the acoustic series itself, its field peak p_J times `peak`.
+compare::Record ideal_run(const scene::Scene& s, const std::string& solver, double peak) {
+  return made_run(compare::make_inputs(s, "strip", std::nullopt, std::nullopt).acoustic, s, solver, "ideal", peak);
 }
 
 /// A closed-form run: the wall holds Joukowsky at every probe for the whole
@@ -46,9 +51,6 @@ compare::Record ideal_run(const scene::Scene& s, const std::string& solver, doub
 /// strip relieves and this run does not.
 compare::Record joukowsky_run(const scene::Scene& s, const std::string& solver, double peak) {
   compare::Record r;
-  r.solver = solver;
-  r.source = "built in the test";
-  r.settings = "closed form";
   r.heights = s.probes.heights;
   r.probe.assign(r.heights.size(), {});
   const auto n = static_cast<std::size_t>(std::llround(s.run.end_time / s.probes.interval));
@@ -56,12 +58,7 @@ compare::Record joukowsky_run(const scene::Scene& s, const std::string& solver, 
     r.t.push_back(static_cast<double>(i) * s.probes.interval);
     for (std::size_t k = 0; k < r.heights.size(); ++k) r.probe[k].push_back(s.p_J() + s.hydrostatic(r.heights[k]));
   }
-  r.p_max.assign(r.t.size(), peak * s.p_J());
-  r.p_max_x.assign(r.t.size(), s.geometry.L);
-  r.p_max_y.assign(r.t.size(), 0.);
-  r.wall_force.assign(r.t.size(), 0.);
-  r.ct_s = 1.;
-  return r;
+  return made_run(std::move(r), s, solver, "closed form", peak);
 }
 
 fs::path temp_dir(const std::string& name) {

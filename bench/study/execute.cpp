@@ -44,14 +44,10 @@ Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& 
     cmd << "\n";
   }
   const double limit = 5. * r.est_s + 120.;
-  impact::plan::Launcher where = how;
-  if (r.solver == "foam") {  // the case's MPI ranks, one core each
-    where.tasks = tools.np;
-    where.cpus_per_task = 1;
-  }
   impact::plan::Exit x;
   try {
-    x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit}, where);
+    x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit},
+                          impact::plan::resources(spec(r), tools, how));
   } catch (const std::runtime_error& e) {  // the launcher refused the job: the run did not start
     Outcome o;
     o.state = "failed";

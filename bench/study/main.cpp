@@ -19,8 +19,6 @@
 /// + 2 min and recorded as "hung" (a bug of the solver, not a result).
 #include "study.hpp"
 
-#include <thread>
-
 using namespace impact::study;
 
 int main(int argc, char** argv) {
@@ -54,7 +52,6 @@ int main(int argc, char** argv) {
   impact::plan::Launcher launcher;
   launcher.kind = impact::plan::launcher_kind(launcher_name);
   launcher.extra = slurm_args;
-  launcher.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     const fs::path out = fs::absolute(out_dir);
     fs::create_directories(out);

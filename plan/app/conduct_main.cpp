@@ -7,7 +7,6 @@
 ///        same scene text and overrides, then writes the scene's tables and
 ///        figures with compare. `./Allrun` calls it once per scene.
 ///        Exit codes: impact/scene/exit_codes.hpp.
-#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -15,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -94,20 +92,16 @@ void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options&
     plan::clear_stamp(r);
     stage(name + ": " + label);
   }
-  plan::Launcher how = o.launcher;
-  if (r.solver == plan::Solver::foam) {  // the case's MPI ranks, one core each
-    how.tasks = tools.np;
-    how.cpus_per_task = 1;
-  }
-  must_run({plan::command(r, tools), log_out, log_err, true}, name + ": " + label, log_err, how);
+  must_run({plan::command(r, tools), log_out, log_err, true}, name + ": " + label, log_err,
+           plan::resources(r, tools, o.launcher));
   plan::write_stamp(r, st);
 }
 
 int conduct(const Options& o) {
   const std::string name = o.scene.stem().string();
-  scene::Scene probe = scene::load(o.scene, {}, name);
-  const std::vector<std::string> sets = o.quick ? probe.quick_overrides() : std::vector<std::string>{};
-  const scene::Scene s = scene::load(o.scene, sets, name);
+  const scene::Scene as_written = scene::load(o.scene, {}, name);
+  const std::vector<std::string> sets = o.quick ? as_written.quick_overrides() : std::vector<std::string>{};
+  const scene::Scene s = o.quick ? scene::load(o.scene, sets, name) : as_written;
   if (!o.sph_only)
     if (const std::string why = s.foam_refusal(); !why.empty()) throw scene::SceneError(why + " (--sph-only runs the SPH alone)");
   const fs::path dir = o.out / name;
@@ -201,7 +195,6 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
   o.launcher.kind = plan::launcher_kind(launcher);
-  o.launcher.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   g_since = since > 0 ? static_cast<std::time_t>(since) : std::time(nullptr);
   o.out = fs::absolute(o.out);
   plan::catch_interrupts();

@@ -4,11 +4,13 @@
 #include "impact/h5/h5.hpp"
 #include "impact/h5/run_file.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace impact::plan {
 
@@ -87,6 +89,17 @@ std::vector<std::string> command(const RunSpec& r, const Tools& t) {
     argv.push_back(s);
   }
   return argv;
+}
+
+Launcher resources(const RunSpec& r, const Tools& t, Launcher how) {
+  if (r.solver == Solver::foam) {
+    how.tasks = t.np;
+    how.cpus_per_task = 1;
+  } else {
+    how.tasks = 1;
+    how.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  return how;
 }
 
 }  // namespace impact::plan

@@ -218,12 +218,9 @@ std::string fmt_row(const fs::path& dir, const std::string& table, const std::st
 
 scene::Scene results_scene(const fs::path& dir) {
   const fs::path f = dir / "scene.toml";
-  std::ifstream in(f, std::ios::binary);
-  if (!in) throw ReadError(f.string() + ": missing (compare report writes it beside the tables)");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!fs::is_regular_file(f)) throw ReadError(f.string() + ": missing (compare report writes it beside the tables)");
   try {
-    return scene::parse(text.str(), f.string(), dir.filename().string());
+    return scene::load(f, {}, dir.filename().string());
   } catch (const scene::SceneError& e) {
     throw ReadError(f.string() + ": not the scene of a results folder: " + e.what());
   }

@@ -5,6 +5,8 @@
 ///        these and run them through one runner (runner.hpp).
 #pragma once
 
+#include "impact/plan/runner.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -51,5 +53,9 @@ struct Tools {
 
 /// The solver's command line for the run.
 [[nodiscard]] std::vector<std::string> command(const RunSpec& r, const Tools& t);
+
+/// `how` with what the run asks of it: an OpenFOAM run its MPI ranks as
+/// tasks of one core each, an SPH run one task with this machine's cores.
+[[nodiscard]] Launcher resources(const RunSpec& r, const Tools& t, Launcher how);
 
 }  // namespace impact::plan
