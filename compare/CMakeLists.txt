@@ -1,7 +1,8 @@
 # By job: readers (one per solver), metrics (the references and every
 # table's figures), report (CSV, Markdown, figures, check, summary).
 add_library(impact_compare
-  src/readers/record.cpp src/readers/foam_reader.cpp src/readers/foam_files.cpp
+  src/readers/record.cpp src/readers/foam_reader.cpp src/readers/foam_files.cpp src/readers/csv.cpp
+  src/readers/results.cpp
   src/metrics/reference.cpp src/metrics/paper.cpp src/metrics/tables.cpp src/metrics/long_term.cpp
   src/metrics/experiment.cpp
   src/report/csv.cpp src/report/markdown.cpp src/report/figures.cpp src/report/check.cpp src/report/summary.cpp

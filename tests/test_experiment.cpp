@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "impact/compare/check.hpp"
+#include "impact/compare/columns.hpp"
 #include "impact/compare/experiment.hpp"
 #include "impact/compare/record.hpp"
 #include "impact/compare/summary.hpp"
@@ -343,11 +344,11 @@ TEST(Experiment, DamBreakCsvReadsBackAsWritten) {
       {"sph", "front_T", 2., 1.8, 1.73, 1.8 / 1.73 - 1., "ok"},
       {"foam", "peak_p", 0.015, std::nullopt, 1.87, std::nullopt, "not run"},
   };
-  const std::string csv = compare::dam_break_csv(rows);
+  const std::string csv = compare::columns::csv(compare::columns::dam_break, rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "solver,metric,z_or_x,measured,experiment,rel_err,status");
   const fs::path d = temp_dir("csv");
   std::ofstream(d / "dam_break.csv") << csv;
-  const auto back = compare::read_dam_break_csv(d / "dam_break.csv");
+  const auto back = compare::columns::read(compare::columns::dam_break, d / "dam_break.csv");
   ASSERT_EQ(back.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(back[i].solver, rows[i].solver);
@@ -379,7 +380,8 @@ TEST(Experiment, ReportAndCheckOfADamBreakFolder) {
   fs::copy_file(IMPACT_SOURCE_DIR "/scenes/dambreak-martin-moyce.toml", tank / "scene.toml");
   fs::copy_file(IMPACT_SOURCE_DIR "/scenes/long-fr2.86.toml", jet / "scene.toml");
   std::ofstream(tank / "dam_break.csv")
-      << compare::dam_break_csv({{"sph", "front_T", 3., 2.6, 2.51, 2.6 / 2.51 - 1., "ok"}});
+      << compare::columns::csv(compare::columns::dam_break,
+                               {{"sph", "front_T", 3., 2.6, 2.51, 2.6 / 2.51 - 1., "ok"}});
   std::ofstream(d / "targets.toml") << "[long_term]\nrunup = 0.15\nh1 = 0.03\n";
   const auto results = compare::check(d / "targets.toml", {tank, jet});
   ASSERT_EQ(results.size(), 1u);

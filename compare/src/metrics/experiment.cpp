@@ -10,7 +10,6 @@
 #include <limits>
 #include <sstream>
 
-#include "impact/compare/check.hpp"
 #include "impact/compare/solvers.hpp"
 #include "impact/scene/format.hpp"
 
@@ -48,7 +47,6 @@ std::string g4(double v) {
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
-std::string num(const std::optional<double>& v) { return v && std::isfinite(*v) ? number(*v) : std::string(); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out(1);
@@ -331,28 +329,6 @@ std::vector<DamBreakRow> dam_break_rows(const scene::Scene& s, const ExperimentD
     if (e.name == scene::ExperimentName::lobovsky) lobovsky_rows(s, e, solver, r, differs, out);
   }
   return out;
-}
-
-std::string dam_break_csv(const std::vector<DamBreakRow>& rows) {
-  std::ostringstream o;
-  o << "solver,metric,z_or_x,measured,experiment,rel_err,status\n";
-  for (const auto& r : rows)
-    o << r.solver << "," << r.metric << "," << number(r.z_or_x) << "," << num(r.measured) << "," << num(r.experiment)
-      << "," << num(r.rel_err) << ",\"" << r.status << "\"\n";
-  return o.str();
-}
-
-std::vector<DamBreakRow> read_dam_break_csv(const fs::path& file) {
-  const Csv c = read_csv(file);
-  auto value = [&](const std::vector<std::string>& row, const char* name) -> std::optional<double> {
-    const double v = c.number(row, name);
-    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
-  };
-  std::vector<DamBreakRow> rows;
-  for (const auto& row : c.rows)
-    rows.push_back({row[c.col("solver")], row[c.col("metric")], c.number(row, "z_or_x"), value(row, "measured"),
-                    value(row, "experiment"), value(row, "rel_err"), row[c.col("status")]});
-  return rows;
 }
 
 std::string dam_break_markdown(const std::vector<DamBreakRow>& rows) {

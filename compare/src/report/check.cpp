@@ -14,61 +14,12 @@
 #include <toml++/toml.h>
 
 #include "impact/compare/record.hpp"
+#include "impact/compare/results.hpp"
 #include "impact/scene/format.hpp"
 
 namespace impact::compare {
 
 namespace fs = std::filesystem;
-
-std::size_t Csv::col(const std::string& name) const {
-  for (std::size_t i = 0; i < columns.size(); ++i)
-    if (columns[i] == name) return i;
-  throw ReadError(source + ": no column '" + name + "'");
-}
-
-double Csv::number(const std::vector<std::string>& row, const std::string& name) const {
-  const std::string& s = row[col(name)];
-  if (s.empty()) return std::nan("");
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') throw ReadError(source + ": '" + s + "' in column " + name + " is not a number");
-  return v;
-}
-
-Csv read_csv(const fs::path& file) {
-  std::ifstream f(file);
-  if (!f) throw ReadError(file.string() + ": cannot open");
-  Csv c;
-  c.source = file.string();
-  auto split = [&](const std::string& line, int n) {
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (char ch : line) {
-      if (ch == '"') quoted = !quoted;
-      else if (ch == ',' && !quoted) out.emplace_back();
-      else out.back() += ch;
-    }
-    if (quoted) throw ReadError(file.string() + ":" + std::to_string(n) + ": unterminated quote");
-    return out;
-  };
-  std::string line;
-  int n = 0;
-  while (std::getline(f, line)) {
-    ++n;
-    if (line.empty()) continue;
-    auto fields = split(line, n);
-    if (c.columns.empty()) {
-      c.columns = std::move(fields);
-      continue;
-    }
-    if (fields.size() != c.columns.size())
-      throw ReadError(file.string() + ":" + std::to_string(n) + ": " + std::to_string(fields.size()) +
-                      " fields, the header has " + std::to_string(c.columns.size()));
-    c.rows.push_back(std::move(fields));
-  }
-  if (c.columns.empty()) throw ReadError(file.string() + ": empty table");
-  return c;
-}
 
 namespace {
 
@@ -216,31 +167,24 @@ std::string fmt_row(const fs::path& dir, const std::string& table, const std::st
 
 }  // namespace
 
-scene::Scene results_scene(const fs::path& dir) {
-  const fs::path f = dir / "scene.toml";
-  if (!fs::is_regular_file(f)) throw ReadError(f.string() + ": missing (compare report writes it beside the tables)");
-  try {
-    return scene::load(f, {}, dir.filename().string());
-  } catch (const scene::SceneError& e) {
-    throw ReadError(f.string() + ": not the scene of a results folder: " + e.what());
-  }
-}
+namespace {
 
-std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs::path>& dirs) {
-  const Tolerances tol = read_tolerances(tolerances);
+std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<Results>& folders) {
   std::vector<CheckResult> out;
   auto record = [&](std::string what, double value, double lim) {
     out.push_back({std::move(what), value, lim, std::isfinite(value) && value <= lim});
   };
+  auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
 
-  for (const fs::path& dir : dirs) {
+  for (const Results& res : folders) {
+    const fs::path& dir = res.dir;
     // A long-term scene's or a tank's folder has long_term.csv and none of
     // the acoustic tables: each table of tolerances applies to the folders
     // that have it.
-    const scene::Regime regime = results_scene(dir).regime();
+    const scene::Regime regime = res.scene.regime();
     const bool long_term = regime != scene::Regime::acoustic;
     if (!long_term && !tol.very_short.empty()) {
-      const Csv c = read_csv(dir / "very_short.csv");
+      const auto& rows = res.need(res.very_short, "very_short.csv");
       auto selected = [&](double st) {
         if (tol.sts.empty()) return true;
         for (double t : tol.sts)
@@ -249,9 +193,8 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
       };
       // peak by (solver, c0, st)
       std::map<std::tuple<std::string, double, double>, std::pair<double, double>> peak;
-      for (const auto& r : c.rows)
-        if (selected(c.number(r, "st")))
-          peak[{r[c.col("solver")], c.number(r, "c0"), c.number(r, "st")}] = {c.number(r, "peak_pa"), c.number(r, "pj_pa")};
+      for (const auto& r : rows)
+        if (selected(r.st)) peak[{r.solver, r.c0, r.st}] = {r.peak_pa, r.pj_pa};
       for (const auto& [k, lim] : tol.very_short) {
         int n = 0;
         if (k == "sph-foam") {
@@ -266,11 +209,11 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
             ++n;
           }
         } else {  // sph, foam
-          for (const auto& r : c.rows) {
-            if (r[c.col("solver")] != k || !selected(c.number(r, "st"))) continue;
+          for (const auto& r : rows) {
+            if (r.solver != k || !selected(r.st)) continue;
             char d[96];
-            std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), c.number(r, "c0"), c.number(r, "st"));
-            record(fmt_row(dir, "very_short.csv", d), std::abs(c.number(r, "rel_err")), lim);
+            std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), r.c0, r.st);
+            record(fmt_row(dir, "very_short.csv", d), std::abs(r.rel_err), lim);
             ++n;
           }
         }
@@ -278,61 +221,55 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
       }
     }
     if (!long_term && !tol.wall_agreement.empty()) {
-      const Csv c = read_csv(dir / "wall_agreement.csv");
+      const auto& rows = res.need(res.wall_agreement, "wall_agreement.csv");
       for (const auto& tp : tol.wall_agreement) {
         const std::string& w = tp.window;
         const std::string& p = tp.pair;
         int n = 0;
-        for (const auto& r : c.rows) {
-          if (r[c.col("pair")] != p || r[c.col("window")] != w) continue;
+        for (const auto& r : rows) {
+          if (r.pair != p || r.window != w) continue;
           ++n;
-          for (const char* q : {"rms", "peak"}) {
-            const std::optional<double>& lim = std::string(q) == "rms" ? tp.rms : tp.peak;
+          for (const bool rms : {true, false}) {
+            const std::optional<double>& lim = rms ? tp.rms : tp.peak;
             if (!lim) continue;
             char d[128];
-            std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J",
-                          c.number(r, "c0"), p.c_str(), w.c_str(), q);
-            record(fmt_row(dir, "wall_agreement.csv", d), c.number(r, std::string(q) + "_rel"), *lim);
+            std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J", r.c0,
+                          p.c_str(), w.c_str(), rms ? "rms" : "peak");
+            record(fmt_row(dir, "wall_agreement.csv", d), rms ? r.rms_rel : r.peak_rel, *lim);
           }
         }
         if (n == 0) record(fmt_row(dir, "wall_agreement.csv", "no row for " + p + " over the " + w + " window"), std::nan(""), 0.);
       }
     }
     for (const auto& [k, lim] : long_term ? decltype(tol.short_term){} : tol.short_term) {
-      auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
       if (k == "impulse") {  // the bed probe (first row), over the longest window
-        const Csv c = read_csv(dir / "wall_impulse.csv");
         double win = -1., a = std::nan(""), b = std::nan(""), y = std::nan("");
-        for (const auto& r : c.rows) {
-          const double yr = c.number(r, "y"), wr = c.number(r, "window_s");
-          if (!std::isfinite(yr)) continue;
-          if (!std::isfinite(y)) y = yr;
-          if (yr == y && wr > win) {
-            win = wr;
-            a = c.number(r, "sph_pas");
-            b = c.number(r, "foam_pas");
+        for (const auto& r : res.need(res.wall_impulse, "wall_impulse.csv")) {
+          if (!std::isfinite(r.y)) continue;
+          if (!std::isfinite(y)) y = r.y;
+          if (r.y == y && r.window_s > win) {
+            win = r.window_s;
+            a = r.sph.value_or(std::nan(""));
+            b = r.foam.value_or(std::nan(""));
           }
         }
         char d[128];
         std::snprintf(d, sizeof d, "bed-probe impulse (y = %g m) over 0-%g s: |I_sph - I_foam| / |I_foam|", y, win);
         record(fmt_row(dir, "wall_impulse.csv", d), rel(a, b), lim);
       } else if (k == "runup") {
-        const Csv c = read_csv(dir / "runup.csv");
-        if (c.rows.empty()) throw ReadError(c.source + ": no rows");
-        const auto& r = c.rows.back();
+        const ShortTermSeries& S = res.need(res.runup, "runup.csv");
+        if (S.t.empty()) throw ReadError((dir / "runup.csv").string() + ": no rows");
         char d[128];
-        std::snprintf(d, sizeof d, "run-up at t = %g s: |sph - foam| / foam", c.number(r, "t"));
-        record(fmt_row(dir, "runup.csv", d), rel(c.number(r, "sph_m"), c.number(r, "foam_m")), lim);
-        std::snprintf(d, sizeof d, "run-up two thick at t = %g s: |sph - foam| / foam", c.number(r, "t"));
-        record(fmt_row(dir, "runup.csv", d), rel(c.number(r, "sph_thick_m"), c.number(r, "foam_thick_m")), lim);
+        std::snprintf(d, sizeof d, "run-up at t = %g s: |sph - foam| / foam", S.t.back());
+        record(fmt_row(dir, "runup.csv", d), rel(S.sph_runup.back(), S.foam_runup.back()), lim);
+        std::snprintf(d, sizeof d, "run-up two thick at t = %g s: |sph - foam| / foam", S.t.back());
+        record(fmt_row(dir, "runup.csv", d), rel(S.sph_runup_thick.back(), S.foam_runup_thick.back()), lim);
       } else if (k == "mean") {
-        const Csv c = read_csv(dir / "short_term.csv");
         std::map<double, std::pair<double, double>> m;  // st -> (sph, foam)
-        for (const auto& r : c.rows) {
-          const std::string& sv = r[c.col("solver")];
-          if (sv != "sph" && sv != "foam") continue;
-          auto& e = m.try_emplace(c.number(r, "st"), std::nan(""), std::nan("")).first->second;
-          (sv == "sph" ? e.first : e.second) = c.number(r, "mean_pa");
+        for (const auto& r : res.need(res.short_term, "short_term.csv")) {
+          if (r.solver != "sph" && r.solver != "foam") continue;
+          auto& e = m.try_emplace(r.st, std::nan(""), std::nan("")).first->second;
+          (r.solver == "sph" ? e.first : e.second) = r.mean_pa.value_or(std::nan(""));
         }
         if (m.empty()) record(fmt_row(dir, "short_term.csv", "no short-term rows"), std::nan(""), lim);
         else {
@@ -341,40 +278,53 @@ std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs:
           record(fmt_row(dir, "short_term.csv", d), rel(m.rbegin()->second.first, m.rbegin()->second.second), lim);
         }
       } else {  // mass
-        const Csv c = read_csv(dir / "series_foam.csv");
-        if (c.rows.size() < 2) throw ReadError(c.source + ": fewer than two rows");
-        const double m0 = c.number(c.rows.front(), "water_mass"), m1 = c.number(c.rows.back(), "water_mass");
+        const Record& s = res.need(res.foam_series, "series_foam.csv");
+        if (s.t.size() < 2) throw ReadError(s.source + ": fewer than two rows");
+        if (s.water_mass.size() != s.t.size()) throw ReadError(s.source + ": no column 'water_mass'");
         char d[128];
         std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against its first sample: relative change",
-                      c.number(c.rows.back(), "t"));
-        record(fmt_row(dir, "series_foam.csv", d), rel(m1, m0), lim);
+                      s.t.back());
+        record(fmt_row(dir, "series_foam.csv", d), rel(s.water_mass.back(), s.water_mass.front()), lim);
       }
     }
     if (long_term && !tol.long_term.empty()) {
-      const Csv c = read_csv(dir / "long_term.csv");
-      auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+      const auto& rows = res.need(res.long_term, "long_term.csv");
       // A dam break is held to its experiment (dam_break.csv), not to these.
       const bool dam_break = regime == scene::Regime::tank;
       for (const auto& [k, lim] : dam_break ? decltype(tol.long_term){} : tol.long_term) {
         if (k == "runup") {
           double a = std::nan(""), b = std::nan("");
-          for (const auto& r : c.rows) (r[c.col("solver")] == "sph" ? a : b) = c.number(r, "runup_m");
+          for (const auto& r : rows) (r.solver == "sph" ? a : b) = r.runup_m.value_or(std::nan(""));
           record(fmt_row(dir, "long_term.csv", "largest run-up: |sph - foam| / foam"), rel(a, b), lim);
           continue;
         }
-        const char* col = k == "h1" ? "h1_m" : k == "speed" ? "bore_speed_mps" : "wall_force_npm";
-        const char* ref = k == "h1" ? "h1_theory_m" : k == "speed" ? "bore_speed_theory_mps" : "ref_force_npm";
-        if (c.rows.empty()) record(fmt_row(dir, "long_term.csv", "no rows"), std::nan(""), lim);
-        for (const auto& r : c.rows) {
+        if (rows.empty()) record(fmt_row(dir, "long_term.csv", "no rows"), std::nan(""), lim);
+        for (const auto& r : rows) {
           // the jump's theory is the reflected bore's; a jet is judged on its run-up only
-          if (r[c.col("regime")] != "reflected bore") continue;
-          const std::string d = r[c.col("solver")] + " " + k + " against the shallow-water jump: |measured / theory - 1|";
-          record(fmt_row(dir, "long_term.csv", d), rel(c.number(r, col), c.number(r, ref)), lim);
+          if (r.regime != "reflected bore") continue;
+          const double measured = (k == "h1" ? r.h1_m : k == "speed" ? r.bore_speed_mps : r.wall_force_npm)
+                                      .value_or(std::nan(""));
+          const double theory = k == "h1" ? r.h1_theory_m : k == "speed" ? r.bore_speed_theory_mps : r.ref_force_npm;
+          const std::string d = r.solver + " " + k + " against the shallow-water jump: |measured / theory - 1|";
+          record(fmt_row(dir, "long_term.csv", d), rel(measured, theory), lim);
         }
       }
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<CheckResult> check(const fs::path& tolerances, const std::vector<fs::path>& dirs) {
+  const Tolerances tol = read_tolerances(tolerances);  // the tolerance file first: its errors name it
+  std::vector<Results> folders;
+  for (const fs::path& d : dirs) folders.push_back(read_results(d));
+  return check_folders(tol, folders);
+}
+
+std::vector<CheckResult> check_results(const fs::path& tolerances, const std::vector<Results>& folders) {
+  return check_folders(read_tolerances(tolerances), folders);
 }
 
 }  // namespace impact::compare

@@ -16,7 +16,7 @@ namespace impact::compare::text {
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A CSV field: empty when there is no value.
-inline std::string num(double v) { return std::isfinite(v) ? number(v) : std::string(); }
+inline std::string num(double v) { return csv_field(v); }
 inline std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
 
 inline std::string fmt(const char* f, double v) {

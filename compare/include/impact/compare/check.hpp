@@ -4,7 +4,8 @@
 ///        may sit from the references and from the other solver.
 #pragma once
 
-#include "impact/scene/scene.hpp"
+#include "impact/compare/csv.hpp"
+#include "impact/compare/results.hpp"
 
 #include <filesystem>
 #include <string>
@@ -35,24 +36,8 @@ struct CheckResult {
 [[nodiscard]] std::vector<CheckResult> check(const std::filesystem::path& tolerances,
                                              const std::vector<std::filesystem::path>& dirs);
 
-/// A parsed CSV table: the header's column names and the rows' fields.
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  /// Index of a column; throws ReadError naming the file when absent.
-  [[nodiscard]] std::size_t col(const std::string& name) const;
-  /// The number in a row's column (NaN for an empty field); throws ReadError
-  /// naming the file for a field that is not a number.
-  [[nodiscard]] double number(const std::vector<std::string>& row, const std::string& name) const;
-  std::string source;
-};
-/// Read a CSV file written by the suite (quoted fields may hold commas).
-[[nodiscard]] Csv read_csv(const std::filesystem::path& file);
-
-/// The scene a results folder was made from: its `scene.toml`, the scene's
-/// text as it ran (overrides applied), which `compare report` writes beside
-/// the tables. Its regime says which tables the folder has. Throws ReadError
-/// naming the folder when the file is missing or not a valid scene.
-[[nodiscard]] scene::Scene results_scene(const std::filesystem::path& dir);
+/// The same on folders already read (summary's targets).
+[[nodiscard]] std::vector<CheckResult> check_results(const std::filesystem::path& tolerances,
+                                                     const std::vector<Results>& folders);
 
 }  // namespace impact::compare

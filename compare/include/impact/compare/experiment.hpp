@@ -121,10 +121,6 @@ struct DamBreakRow {
 [[nodiscard]] std::vector<DamBreakRow> dam_break_rows(const scene::Scene& s, const ExperimentData& e,
                                                       const Record* sph, const Record* foam);
 
-/// dam_break.csv, header solver,metric,z_or_x,measured,experiment,rel_err,status.
-[[nodiscard]] std::string dam_break_csv(const std::vector<DamBreakRow>& rows);
-/// The rows of a dam_break.csv read back (what summary reads); throws ReadError.
-[[nodiscard]] std::vector<DamBreakRow> read_dam_break_csv(const std::filesystem::path& file);
 /// The rows as a Markdown table (tables.md, REPORT.md).
 [[nodiscard]] std::string dam_break_markdown(const std::vector<DamBreakRow>& rows);
 

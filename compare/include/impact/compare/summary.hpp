@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "impact/compare/results.hpp"
+
 namespace impact::compare {
 
 /// \brief Read the tables `compare report` wrote in each scene folder and
@@ -17,5 +19,8 @@ namespace impact::compare {
 ///        ReadError naming a missing or malformed table.
 void write_summary(const std::vector<std::filesystem::path>& scene_dirs, const std::filesystem::path& out,
                    const std::filesystem::path& targets = {});
+/// The same on folders already read.
+void write_summary_results(const std::vector<Results>& folders, const std::filesystem::path& out,
+                           const std::filesystem::path& targets = {});
 
 }  // namespace impact::compare

@@ -85,6 +85,15 @@ struct ShortTermSeries {
   std::vector<double> sph_area, foam_area;    ///< water area at the cavitation floor [m2/m]
 };
 
+/// One run of the scene (runs.csv): its solver, settings and cost.
+struct RunRow {
+  std::string solver, scene;
+  std::string settings;  ///< the solver's settings in words
+  double ct_s = 0.;
+  long steps = 0;
+  std::string source;  ///< the file or folder the run was read from
+};
+
 /// All tables of one scene: an acoustic scene ([physics] compressible) has
 /// the very-short and short-term tables, an incompressible one the long term.
 struct Tables {
@@ -113,6 +122,9 @@ struct Tables {
 ///        wall_pressure_<solver>.csv for each series and tables.md. Each file
 ///        is written whole or not at all (temporary name, then rename).
 void write_tables(const Inputs& in, const Tables& t, const std::filesystem::path& dir);
+
+/// The runs.csv rows of the inputs' runs.
+[[nodiscard]] std::vector<RunRow> run_rows(const Inputs& in);
 
 /// Write text to path through a temporary file and a rename; throws on failure.
 void write_file(const std::filesystem::path& path, const std::string& text);

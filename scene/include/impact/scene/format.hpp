@@ -4,6 +4,7 @@
 ///        digits.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -15,5 +16,8 @@ namespace impact {
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
 }
+
+/// A CSV field: `number(v)`, or empty where there is no value (v not finite).
+[[nodiscard]] inline std::string csv_field(double v) { return std::isfinite(v) ? number(v) : std::string(); }
 
 }  // namespace impact
