@@ -11,6 +11,8 @@
 #include <fstream>
 
 #include "impact/compare/check.hpp"
+#include "impact/compare/columns.hpp"
+#include "impact/compare/results.hpp"
 #include "impact/compare/reference.hpp"
 #include "impact/compare/summary.hpp"
 #include "impact/compare/tables.hpp"
@@ -198,6 +200,79 @@ TEST(Check, RefusesAFolderWithoutItsScene) {
     EXPECT_NE(std::string(e.what()).find((dir / "scene.toml").string()), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+TEST(Results, AFolderReadsBackIntoTheRowsItWasWrittenFrom) {
+  // Every row table and the run-up series through their columns: what
+  // report wrote is what check and summary get, to the 10 digits written.
+  const scene::Scene s = strip();
+  const fs::path dir = temp_dir("results") / "strip";
+  auto foam = joukowsky_run(s, "foam", 1.03);
+  foam.water_mass.assign(foam.t.size(), 4000.);
+  foam.water_mass.back() = 4000.4;
+  const auto in = compare::make_inputs(s, "strip", joukowsky_run(s, "sph", 1.), foam);
+  const auto T = compare::make_tables(in);
+  compare::write_tables(in, T, dir);
+  const compare::Results R = compare::read_results(dir);
+  EXPECT_EQ(R.scene.regime(), scene::Regime::acoustic);
+  ASSERT_TRUE(R.very_short && R.wall_agreement && R.wall_impulse && R.short_term && R.runup && R.runs && R.foam_series);
+  EXPECT_FALSE(R.long_term);
+  auto near = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::abs(a - b) <= 1e-9 * std::abs(b); };
+  auto near_opt = [&](const std::optional<double>& a, const std::optional<double>& b) {
+    return a.has_value() == b.has_value() && (!a || near(*a, *b));
+  };
+  ASSERT_EQ(R.very_short->size(), T.very_short.size());
+  for (std::size_t i = 0; i < T.very_short.size(); ++i) {
+    const auto &a = (*R.very_short)[i], &b = T.very_short[i];
+    EXPECT_EQ(a.solver, b.solver);
+    EXPECT_TRUE(near(a.c0, b.c0) && near(a.st, b.st) && near(a.peak_pa, b.peak_pa) && near(a.pj_pa, b.pj_pa) &&
+                near(a.rel_err, b.rel_err) && near_opt(a.ct_s, b.ct_s))
+        << "very_short row " << i;
+  }
+  ASSERT_EQ(R.wall_agreement->size(), T.wall_agreement.size());
+  for (std::size_t i = 0; i < T.wall_agreement.size(); ++i) {
+    const auto &a = (*R.wall_agreement)[i], &b = T.wall_agreement[i];
+    EXPECT_TRUE(a.pair == b.pair && a.window == b.window && near(a.rms_rel, b.rms_rel) && near(a.peak_rel, b.peak_rel))
+        << "wall_agreement row " << i;
+  }
+  ASSERT_EQ(R.wall_impulse->size(), T.impulse.size());
+  for (std::size_t i = 0; i < T.impulse.size(); ++i) {
+    const auto &a = (*R.wall_impulse)[i], &b = T.impulse[i];
+    EXPECT_TRUE(near(a.y, b.y) && near(a.window_s, b.window_s) && near(a.cooker_peregrine, b.cooker_peregrine) &&
+                near_opt(a.sph, b.sph) && near_opt(a.foam, b.foam))
+        << "wall_impulse row " << i;
+  }
+  ASSERT_EQ(R.short_term->size(), T.short_term.size());
+  for (std::size_t i = 0; i < T.short_term.size(); ++i) {
+    const auto &a = (*R.short_term)[i], &b = T.short_term[i];
+    EXPECT_TRUE(a.solver == b.solver && a.status == b.status && near_opt(a.peak_pa, b.peak_pa) &&
+                near_opt(a.mean_pa, b.mean_pa) && near_opt(a.repro_rel, b.repro_rel))
+        << "short_term row " << i << ": " << a.status;
+  }
+  EXPECT_EQ(R.runup->t.size(), T.short_series.t.size());
+  ASSERT_EQ(R.runs->size(), 2u);
+  EXPECT_EQ((*R.runs)[1].settings, "closed form");
+  EXPECT_EQ((*R.runs)[1].source, "built in the test");
+  ASSERT_EQ(R.foam_series->water_mass.size(), foam.t.size());
+  EXPECT_DOUBLE_EQ(R.foam_series->water_mass.back(), 4000.4);
+  EXPECT_TRUE(R.foam_series->e_kinetic.empty());  // an optional column the run does not have
+
+  // check on the folder read back: the mass drift is 1e-4 of the first sample
+  write(dir.parent_path() / "mass.toml", "[short_term]\nmass = 2.0e-4\n");
+  const auto res = compare::check_results(dir.parent_path() / "mass.toml", {R});
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_NEAR(res[0].value, 1e-4, 1e-12);
+  EXPECT_TRUE(res[0].pass);
+
+  // A table whose header is not its columns is refused, the file named.
+  write(dir / "wall_agreement.csv", "c0,window,pair,rms_rel,peak_rel\n1400,plateau,sph-foam,0,0\n");
+  try {
+    (void)compare::read_results(dir);
+    ADD_FAILURE() << "a reordered header was read";
+  } catch (const compare::ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find("wall_agreement.csv: header"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir.parent_path());
 }
 
 TEST(Summary, CollectsEveryScenesRowsAndListsTheMissedTargets) {
