@@ -14,6 +14,8 @@ namespace {
 /// A bare scene (no optional terms) for two-particle rate checks.
 impact::scene::Scene pair_config() {
   impact::scene::Scene c;
+  c.source = "test_eos.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.sph.d0 = 0.01;
   c.sph.h_over_d0 = 1.3;
   c.fluid.c0 = 100.;

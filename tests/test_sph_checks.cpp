@@ -115,6 +115,8 @@ Particles block_and_flyer() {
 
 TEST(Checks, LeavingTheDomainStopsTheRun) {
   scene::Scene s;
+  s.source = "test_sph_checks.cpp";
+  s.probes.heights = {0.};  // a scene the solver validates
   s.sph.d0 = 0.01;
   s.fluid.c0 = 100.;
   s.sph.threads = 1;
@@ -131,6 +133,8 @@ TEST(Checks, LeavingTheDomainStopsTheRun) {
 
 TEST(Checks, LeavingTheDomainRemovesAndCountsWhenAsked) {
   scene::Scene s;
+  s.source = "test_sph_checks.cpp";
+  s.probes.heights = {0.};  // a scene the solver validates
   s.sph.d0 = 0.01;
   s.fluid.c0 = 100.;
   s.sph.threads = 1;
@@ -140,4 +144,19 @@ TEST(Checks, LeavingTheDomainRemovesAndCountsWhenAsked) {
   EXPECT_EQ(S.removed(), 1);
   EXPECT_EQ(S.particles().count_fluid(), 100u);
   for (std::size_t i = 0; i < S.particles().size(); ++i) EXPECT_NE(S.particles().id[i], 100u);
+}
+
+TEST(Checks, ASceneBuiltInCodeIsValidatedByTheSolver) {
+  // No scene reaches the solver unchecked: one built field by field with a
+  // spacing no file may give is refused with the key named, as load refuses it.
+  scene::Scene s;
+  s.source = "a scene built in code";
+  s.probes.heights = {0.};
+  s.sph.d0 = -0.01;
+  try {
+    Solver S(s, block_and_flyer());
+    ADD_FAILURE() << "the solver took a negative d0";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("a scene built in code: [sph] d0"), std::string::npos) << e.what();
+  }
 }

@@ -44,6 +44,8 @@ const char* name_of(scene::Boundary b) { return scene::to_string(b); }
 // the symmetric pair forces conserve total momentum to round-off.
 TEST(Conservation, IsolatedPatchKeepsMomentum) {
   scene::Scene c;
+  c.source = "test_sph_physics.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.sph.d0 = 0.01;
   c.fluid.c0 = 50.;
   c.physics.density_diffusion = true;
@@ -84,6 +86,8 @@ class HydrostaticTank : public ::testing::TestWithParam<scene::Boundary> {};
 TEST_P(HydrostaticTank, BedPressureOverAQuarterSecond) {
   const double H = 0.4, Wd = 0.4, d0 = 0.01, g = 9.81, rho0 = 1000.;
   scene::Scene c;
+  c.source = "test_sph_physics.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.sph.d0 = d0;
   c.fluid.c0 = 28.;  // 14 sqrt(g H)
   c.fluid.g = g;
@@ -179,11 +183,14 @@ class StillTank : public ::testing::TestWithParam<scene::Boundary> {};
 TEST_P(StillTank, FirstRowHoldsTheHeadForTwoSeconds) {
   const double H = 0.3, Wd = 0.3, d0 = 0.01, g = 9.81, rho0 = 1000.;
   scene::Scene c;
+  c.source = "test_sph_physics.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.sph.d0 = d0;
   c.fluid.c0 = 20. * std::sqrt(g * H);
   c.fluid.g = g;
   c.geometry.h0 = H;
   c.geometry.v0 = 0.;
+  c.physics.compressible = false;  // water at rest: the incompressible model at an artificial c0
   c.physics.gravity = c.physics.viscosity = c.physics.shifting = true;
   c.sph.diffusion_hydrostatic = true;
   c.sph.front = scene::Front::riemann;
@@ -259,6 +266,8 @@ class WaterHammer : public ::testing::TestWithParam<scene::Boundary> {};
 TEST_P(WaterHammer, PlateauIsJoukowsky) {
   const double Lw = 0.5, Hy = 0.1, d0 = 0.005, rho0 = 1000., c0 = 100., v0 = 0.2;
   scene::Scene c;
+  c.source = "test_sph_physics.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.sph.d0 = d0;
   c.fluid.c0 = c0;
   c.physics.density_diffusion = true;

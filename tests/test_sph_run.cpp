@@ -74,6 +74,8 @@ TEST(RunFile, InterruptedRunIsReadableAndMarkedIncomplete) {
 // edge), and the mass brought in is rho h0 v0 t to within one column.
 TEST(Inflow, UniformStreamStaysUniformAndBringsItsMass) {
   scene::Scene c;
+  c.source = "test_sph_run.cpp";
+  c.probes.heights = {0.};  // a scene the solver validates
   c.geometry.h0 = 0.1;
   c.geometry.v0 = 0.2;
   c.geometry.L = 1.2;  // the wall's reflection reaches x = 0.3 m only after the window

@@ -24,6 +24,8 @@ namespace {
 /// A scene with no optional term, for hand-built particle sets.
 scene::Scene bare(double d0, double c0) {
   scene::Scene s;
+  s.source = "test_sph_terms.cpp";
+  s.probes.heights = {0.};  // a scene the solver validates
   s.sph.d0 = d0;
   s.fluid.c0 = c0;
   s.sph.threads = 1;

@@ -29,6 +29,8 @@ constexpr double kD0 = 0.01, kC0 = 50.;
 
 scene::Scene bare() {
   scene::Scene s;
+  s.source = "test_term_power.cpp";
+  s.probes.heights = {0.};  // a scene the solver validates
   s.sph.d0 = kD0;
   s.fluid.c0 = kC0;
   s.fluid.nu = 1e-4;

@@ -50,6 +50,7 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   CaseNumbers c;
   const auto& g = s.geometry;
   c.incompressible = !s.physics.compressible;
+  scene::validate(s);  // a scene built or changed in code reaches the case checked too
   if (const std::string why = s.foam_refusal(); !why.empty()) throw scene::SceneError(why);
   c.dx = s.foam.cell;
   c.nx = whole_cells(g.L, c.dx);

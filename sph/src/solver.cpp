@@ -43,7 +43,7 @@ auto term_if(const T& term) {
 }  // namespace
 
 Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
-    : scene_(s),
+    : scene_((scene::validate(s), s)),  // a scene built or changed in code is checked as a file's is
       opt_(opt),
       threads_(threads_of(s)),
       g_(s.physics.gravity ? s.fluid.g : 0.),

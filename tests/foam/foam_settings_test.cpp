@@ -239,6 +239,19 @@ TEST(FoamSettings, InflowNeedsTheIncompressibleCase) {
   }
 }
 
+TEST(FoamSettings, ASceneChangedInCodeIsValidatedByTheCase) {
+  // A scene changed after load reaches the case's settings checked: a cell
+  // no file may give is refused with the key named.
+  scene::Scene s = scene::load(std::string(IMPACT_SOURCE_DIR) + "/scenes/impact-c1400.toml");
+  s.foam.cell = -0.01;
+  try {
+    (void)case_settings(s);
+    FAIL() << "a negative cell size was accepted";
+  } catch (const scene::SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("[foam] cell"), std::string::npos) << err.what();
+  }
+}
+
 TEST(FoamSettings, TankClosesTheBackEndAndFillsTheColumn) {
   const auto tank = scene::load(std::string(IMPACT_SOURCE_DIR) + "/tests/regression/tiny-dam.toml");
   const auto e = entries(case_settings(tank));

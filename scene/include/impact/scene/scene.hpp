@@ -244,8 +244,11 @@ inline constexpr double kShortTermTimes[] = {0.009, 0.010};
 /// A short-term run is repeated with v0 times this (repro_rel).
 inline constexpr double kReproFactor = 1.01;
 
-/// \brief A scene. `load` and `parse` build it validated; the tests also
-///        build raw ones field by field, which the solvers accept as given.
+/// \brief A scene. `load` and `parse` build it validated; one built or
+///        changed in code (the tests, the benchmarks) is validated by the
+///        solvers themselves: the SPH Solver and the OpenFOAM case's settings
+///        call `validate` on the scene they are given, so no scene reaches a
+///        solver unchecked.
 struct Scene {
   std::string name;         ///< file stem, e.g. "impact-c1400"
   std::string source;       ///< where it was read from (a path, or a label for text)
