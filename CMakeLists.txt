@@ -22,6 +22,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt 9 REQUIRED)  # the one way the suite formats numbers into text
 
 # Version string recorded in every output file.
 execute_process(COMMAND git describe --always --dirty --tags

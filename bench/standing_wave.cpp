@@ -38,6 +38,7 @@
 ///
 /// The last line of output is `loss per period: X %`, the kinetic-energy
 /// peaks' figure of the wave run.
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -368,11 +369,7 @@ int main(int argc, char** argv) {
     c0 = own.fluid.c0 * std::sqrt(kDepth / own.geometry.h0);  // the same c0 / sqrt(g h)
     const double omega = std::sqrt(g * k * std::tanh(k * kDepth)), T = 2. * std::numbers::pi / omega;
     const double u_wave = kAmplitude * g * k / omega;  // the orbital speed scale (shifting, dt estimate)
-    char buf[64];
-    auto num = [&](double v) {
-      std::snprintf(buf, sizeof buf, "%.17g", v);
-      return std::string(buf);
-    };
+    auto num = [](double v) { return fmt::format("{:.17g}", v); };
     std::vector<std::string> all = {"geometry.h0=" + num(kDepth),  "geometry.L=" + num(kLength),
                                     "geometry.height=" + num(2. * kDepth), "geometry.v0=" + num(u_wave),
                                     "geometry.back=\"wall\"",       "physics.inflow=false",

@@ -60,7 +60,7 @@ Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& 
   if (x.interrupted) return o;  // no outcome written: the run is made again next time
   if (x.killed) {
     o.state = "hung";
-    o.detail = "neither finished nor stopped on a check within " + fmt("%.0f", limit) + " s: killed";
+    o.detail = "neither finished nor stopped on a check within " + str("{:.0f}", limit) + " s: killed";
   } else if (rc == impact::kExitOk) {
     o.state = "ok";
     o.detail = r.solver == "sph" ? find_line(r.dir / "stdout.txt", "CT ") : find_line(r.dir / "case" / "COMPLETE", "CT");

@@ -83,7 +83,7 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
 
 // ------------------------------------------------------------------ study.md
 
-std::string pct(double e) { return fmt("%.2f %%", 100. * e); }
+std::string pct(double e) { return str("{:.2f} %", 100. * e); }
 
 void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream& conv, std::ostringstream& cost,
               const fs::path& out, double planned_s, double spent_s) {
@@ -94,8 +94,8 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
     const auto& s = m.outcome.state;
     ++counts[s == "ok" ? 0 : s == "failed" ? 1 : s == "refused" ? 2 : s == "hung" ? 3 : s == "skipped" ? 4 : 5];
   }
-  o << p.runs.size() << " runs planned, CT estimate " << fmt("%.0f", planned_s) << " s against a budget of "
-    << fmt("%.0f", p.budget_s) << " s; CT spent in this call " << fmt("%.0f", spent_s) << " s (runs kept from "
+  o << p.runs.size() << " runs planned, CT estimate " << str("{:.0f}", planned_s) << " s against a budget of "
+    << str("{:.0f}", p.budget_s) << " s; CT spent in this call " << str("{:.0f}", spent_s) << " s (runs kept from "
     << "an earlier call cost nothing). Outcomes: " << counts[0] << " ok, " << counts[1] << " failed on a check, "
     << counts[2] << " refused by the scene, " << counts[3] << " hung, " << counts[4] << " skipped (over budget), "
     << counts[5] << " not run. CT is the wall-clock time of each solver command on 2 cores (SPH 2 threads, "
@@ -120,11 +120,11 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
       for (double lim : {0.01, 0.03, 0.10}) {
         const auto it = std::find_if(v.begin(), v.end(), [&](const Point& x) { return x.err <= lim; });
         if (it == v.end()) o << " none |";
-        else o << " " << p.runs[it->run].group << ": " << p.runs[it->run].label << " (" << fmt("%.1f", it->ct) << " s, "
+        else o << " " << p.runs[it->run].group << ": " << p.runs[it->run].label << " (" << str("{:.1f}", it->ct) << " s, "
                << pct(it->err) << ") |";
       }
       const auto best = std::min_element(v.begin(), v.end(), [](const Point& a, const Point& b) { return a.err < b.err; });
-      o << " " << p.runs[best->run].group << ": " << p.runs[best->run].label << " (" << fmt("%.1f", best->ct) << " s, "
+      o << " " << p.runs[best->run].group << ": " << p.runs[best->run].label << " (" << str("{:.1f}", best->ct) << " s, "
         << pct(best->err) << ") |\n";
     }
 
@@ -161,11 +161,11 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
     if (n < 29.5) continue;
     const bool meets = *pl <= 0.02 && *re <= 0.03;
     if (meets && (!cheapest || M[k].outcome.ct_s < M[*cheapest].outcome.ct_s)) cheapest = k;
-    o << "| " << r.group << ": " << r.label << " | " << fmt("%.0f", n) << " | " << fmt("%.1f", M[k].outcome.ct_s)
+    o << "| " << r.group << ": " << r.label << " | " << str("{:.0f}", n) << " | " << str("{:.1f}", M[k].outcome.ct_s)
       << " | " << pct(*pl) << " | " << pct(*re) << " | " << (meets ? "yes" : "no") << " |\n";
   }
   o << "\n" << (cheapest ? "Cheapest that meets it: " + p.runs[*cheapest].group + ": " + p.runs[*cheapest].label + " (" +
-                               fmt("%.1f", M[*cheapest].outcome.ct_s) + " s)."
+                               str("{:.1f}", M[*cheapest].outcome.ct_s) + " s)."
                          : std::string("No run meets it."))
     << "\n";
   impact::compare::write_file(out / "study.md", o.str());

@@ -73,8 +73,8 @@ int main(int argc, char** argv) {
         M[k].outcome = o;
         plan = "kept (" + o.state + ")";
       } else if (planned + r.est_s > p.budget_s) {
-        M[k].outcome = {"skipped", 0., "estimate " + fmt("%.0f", r.est_s) + " s beyond the budget of " +
-                                           fmt("%.0f", p.budget_s) + " s"};
+        M[k].outcome = {"skipped", 0., "estimate " + str("{:.0f}", r.est_s) + " s beyond the budget of " +
+                                           str("{:.0f}", p.budget_s) + " s"};
         plan = "skipped (over budget)";
       } else {
         planned += r.est_s;

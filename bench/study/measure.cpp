@@ -246,11 +246,11 @@ std::string cost_csv(const Plan& p, const std::vector<Measured>& M, std::ostring
         o << r.solver << "," << csv_quote(r.label) << "," << number(ct, 4) << "," << saved << "," << pct_text << ","
           << m.name << "," << (std::isfinite(m.error) ? number(m.error, 4) : "") << "," << (be ? number(*be, 4) : "")
           << ",ok\n";
-        changes += m.name + " " + (std::isfinite(m.error) ? fmt("%+.2f %%", 100. * m.error) : "-") +
-                   (be ? " (" + fmt("%+.2f %%", 100. * *be) + ")" : "") + "; ";
+        changes += m.name + " " + (std::isfinite(m.error) ? str("{:+.2f} %", 100. * m.error) : "-") +
+                   (be ? " (" + str("{:+.2f} %", 100. * *be) + ")" : "") + "; ";
       }
-      md << "| " << r.solver << " | " << r.label << " | " << (ok ? fmt("%.1f", ct) : "-") << " | "
-         << (both ? fmt("%.0f %%", pct) : "-") << " | " << changes << " | " << status_of(M[k])
+      md << "| " << r.solver << " | " << r.label << " | " << (ok ? str("{:.1f}", ct) : "-") << " | "
+         << (both ? str("{:.0f} %", pct) : "-") << " | " << changes << " | " << status_of(M[k])
          << " |\n";
     }
   }

@@ -25,11 +25,7 @@ std::string read_text(const fs::path& p) {
   return b.str();
 }
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string str(fmt::format_string<double> f, double v) { return fmt::vformat(f, fmt::make_format_args(v)); }
 
 std::string csv_quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -5,6 +5,7 @@
 ///        (figures.cpp), the command (main.cpp).
 #pragma once
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -116,7 +117,8 @@ std::vector<Point> points(const Plan& p, const std::vector<Measured>& M, const s
 std::vector<Point> front(const std::vector<Point>& v);
 
 std::string read_text(const fs::path& p);
-std::string fmt(const char* f, double v);
+/// v formatted by a {fmt} spec.
+std::string str(fmt::format_string<double> f, double v);
 std::string csv_quote(const std::string& s);
 
 /// Reads the plan; every run's overrides, estimate, stamp and folder. Throws PlanError.

@@ -7,6 +7,7 @@
 ///        same scene text and overrides, then writes the scene's tables and
 ///        figures with compare. `./Allrun` calls it once per scene.
 ///        Exit codes: impact/scene/exit_codes.hpp.
+#include <fmt/format.h>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -130,17 +131,13 @@ int conduct(const Options& o) {
   const fs::path h5 = sph("sph", sets, "SPH run");
   {
     const std::string ct = first_line(dir / "sph" / "summary.txt", "CT");
-    char b[256];
-    std::snprintf(b, sizeof b, "%-22s SPH       %s", name.c_str(), ct.empty() ? "(CT in the run file)" : ct.c_str());
-    summary.emplace_back(b);
+    summary.push_back(fmt::format("{:<22} SPH       {}", name, ct.empty() ? "(CT in the run file)" : ct));
   }
   compare_args.insert(compare_args.end(), {"--sph", h5.string()});
   if (repro) compare_args.insert(compare_args.end(), {"--sph-repro", sph("sph-repro", repro_sets, "SPH run with v0 x 1.01").string()});
   if (!o.sph_only) {
     const fs::path c = foam("foam", sets, "OpenFOAM run");
-    char b[256];
-    std::snprintf(b, sizeof b, "%-22s OpenFOAM  %s", name.c_str(), first_line(c / "COMPLETE", "").c_str());
-    summary.emplace_back(b);
+    summary.push_back(fmt::format("{:<22} OpenFOAM  {}", name, first_line(c / "COMPLETE", "")));
     compare_args.insert(compare_args.end(), {"--foam", c.string()});
     if (repro)
       compare_args.insert(compare_args.end(),

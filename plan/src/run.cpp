@@ -4,6 +4,7 @@
 #include "impact/h5/h5.hpp"
 #include "impact/h5/run_file.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -53,9 +54,7 @@ bool sph_complete(const fs::path& file) {
 std::string stamp(const RunSpec& r) {
   std::string key = std::string(to_string(r.solver)) + "\n" + read_text(r.scene);
   for (const auto& s : r.sets) key += "\n" + s;
-  char b[24];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(fnv1a(key)));
-  return b;
+  return fmt::format("{:016x}", fnv1a(key));
 }
 
 bool up_to_date(const RunSpec& r, const std::string& st) {

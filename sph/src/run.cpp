@@ -1,6 +1,7 @@
 /// \file run.cpp
 #include "impact/sph/run.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 
@@ -241,10 +242,7 @@ class RunWriter {
 };
 
 std::string fmt_time(double s) {
-  char b[32];
-  if (s < 120.) std::snprintf(b, sizeof b, "%.1f s", s);
-  else std::snprintf(b, sizeof b, "%.1f min", s / 60.);
-  return b;
+  return s < 120. ? fmt::format("{:.1f} s", s) : fmt::format("{:.1f} min", s / 60.);
 }
 
 }  // namespace
@@ -303,13 +301,12 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
       }
       if (!s.physics.compressible && c.drho > kDensityWarning && !warned) {
         warned = true;
-        char b[320];
-        std::snprintf(b, sizeof b,
-                      "the density varies by %.2f %% (above %.0f %%) at ST %.4g s, Mach %.3f: the "
-                      "artificial sound speed c0 = %g m/s is low for this flow",
-                      100. * c.drho, 100. * kDensityWarning, S.time(), c.mach, s.fluid.c0);
-        warnings += std::string(b) + "\n";
-        std::fprintf(stderr, "sph %s: warning: %s\n", s.name.c_str(), b);
+        const std::string b = fmt::format(
+            "the density varies by {:.2f} % (above {:.0f} %) at ST {:.4g} s, Mach {:.3f}: the "
+            "artificial sound speed c0 = {:g} m/s is low for this flow",
+            100. * c.drho, 100. * kDensityWarning, S.time(), c.mach, s.fluid.c0);
+        warnings += b + "\n";
+        std::fprintf(stderr, "sph %s: warning: %s\n", s.name.c_str(), b.c_str());
       }
       while (static_cast<double>(k_sample) * dts <= S.time() + tol) ++k_sample;
     }

@@ -1,6 +1,7 @@
 /// \file experiment.cpp
 #include "impact/compare/experiment.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -42,11 +43,7 @@ constexpr double kLobovskyBandY = 0.015;  // sensor 2
 constexpr double kMartinMoyceN2 = 2.;  // the column's height over its width
 constexpr double kLobovskyH = 0.3, kLobovskyColumn = 0.6, kLobovskyL = 1.61;
 
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+std::string g4(double v) { return fmt::format("{:.4g}", v); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out(1);
@@ -337,8 +334,7 @@ std::string dam_break_markdown(const std::vector<DamBreakRow>& rows) {
   o << "| solver | metric | Z, tau or y [m] | measured | experiment | rel. error | status |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    char rel[32] = "-";
-    if (r.rel_err) std::snprintf(rel, sizeof rel, "%+.1f %%", 100. * *r.rel_err);
+    const std::string rel = r.rel_err ? fmt::format("{:+.1f} %", 100. * *r.rel_err) : "-";
     o << "| " << short_name(r.solver) << " | " << r.metric << " | " << g4(r.z_or_x) << " | " << v(r.measured) << " | "
       << v(r.experiment) << " | " << rel << " | " << r.status << " |\n";
   }

@@ -1,6 +1,7 @@
 /// \file long_term.cpp
 #include "impact/compare/long_term.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -48,11 +49,7 @@ std::optional<double> rise_speed(const std::vector<double>& t, const std::vector
   return (stf - st * sf / n) / var;
 }
 
-std::string pct(double rel) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.1f %%", 100. * rel);
-  return b;
-}
+std::string pct(double rel) { return fmt::format("{:+.1f} %", 100. * rel); }
 
 }  // namespace
 

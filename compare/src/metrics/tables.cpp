@@ -255,7 +255,7 @@ Tables make_tables(const Inputs& in) {
     for (const Record* r : in.runs()) {
       ShortTermRow row{r->solver, c0, st, {}, {}, {}, {}, {}, r->ct_s, ""};
       if (!reaches(*r, st)) {
-        row.status = "not run (run ends at " + fmt("%.3g", end_of(*r)) + " s)";
+        row.status = "not run (run ends at " + str("{:.3g}", end_of(*r)) + " s)";
         T.short_term.push_back(row);
         continue;
       }

@@ -3,6 +3,7 @@
 
 #include "impact/foam/case_dict.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -178,15 +179,13 @@ void check_covers(const std::vector<std::vector<double>>& rows, const std::strin
   double prev = 0.;
   for (const auto& r : rows) {
     if (r[0] - prev > 2. * every - 0.5 * dt) {
-      char b[96];
-      std::snprintf(b, sizeof b, ": samples missing between t = %.6g s and %.6g s", prev, r[0]);
+      const std::string b = fmt::format(": samples missing between t = {:.6g} s and {:.6g} s", prev, r[0]);
       throw ReadError(what + b);
     }
     prev = r[0];
   }
   if (end - prev > interval + 0.5 * dt) {
-    char b[128];
-    std::snprintf(b, sizeof b, ": truncated, ends at t = %.6g s, the run's endTime is %.6g s", prev,
+    const std::string b = fmt::format(": truncated, ends at t = {:.6g} s, the run's endTime is {:.6g} s", prev,
                   end);
     throw ReadError(what + b);
   }
@@ -199,8 +198,7 @@ const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows,
                              [](const std::vector<double>& r, double t) { return r[0] < t; });
   if (it == rows.end() || (it != rows.begin() && ts - (*(it - 1))[0] < (*it)[0] - ts)) --it;
   if (it == rows.end() || !(std::abs((*it)[0] - ts) <= 0.5 * dt)) {
-    char b[96];
-    std::snprintf(b, sizeof b, ": no row within half a time step of t = %.10g s", ts);
+    const std::string b = fmt::format(": no row within half a time step of t = {:.10g} s", ts);
     throw ReadError(what + b);
   }
   return *it;
@@ -304,9 +302,7 @@ Snapshot read_snapshot(const fs::path& dir, double t, double pAmb) {
 /// at 17 (so that a restart starts from the exact state), which shows the
 /// mesh's rounding of the location (0.012500000000000002 for 0.0125).
 double header_coordinate(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return std::strtod(b, nullptr);
+  return std::strtod(fmt::format("{:.10g}", v).c_str(), nullptr);
 }
 
 /// The y of each probe location of a probes file's header: "# Probe k (x y z)"

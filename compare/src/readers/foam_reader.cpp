@@ -7,6 +7,7 @@
 #include "foam_files.hpp"
 #include "impact/foam/case_schema.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -136,9 +137,7 @@ void warnings(const Case& c, Record& r) {
   if (starts.size() > 1 && c.debian_solver) {
     std::string at;
     for (std::size_t k = 1; k < starts.size(); ++k) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%s%g", k > 1 ? ", " : "", starts[k]);
-      at += b;
+      at += fmt::format("{}{:g}", k > 1 ? ", " : "", starts[k]);
     }
     r.warnings.push_back(c.dir.string() + ": a restarted run (restarts at t = " + at +
                          " s): a compressibleInterFoam restart does not reproduce the straight run "
@@ -269,8 +268,7 @@ Gauges read_gauges(const Case& c, Record& r) {
       g.cells[k].emplace_back(1 + i, c.edges[j + 1] - c.edges[j]);
     }
     if (std::find(seen.begin(), seen.end(), false) != seen.end()) {
-      char b[96];
-      std::snprintf(b, sizeof b, ": the gauge at x = %g m does not probe every cell of its column", r.gauge_x[k]);
+      const std::string b = fmt::format(": the gauge at x = {:g} m does not probe every cell of its column", r.gauge_x[k]);
       throw ReadError(what + b);
     }
   }
@@ -299,17 +297,13 @@ std::string settings(const Case& c, std::optional<double> ranks) {
     ranks = n > 0 ? n : 1.;
   }
   const std::string app = c.app.empty() ? "OpenFOAM" : c.app;
-  char b[160];
+  const int n = static_cast<int>(*ranks);
   if (c.inco) {
     const auto co = c.cs.find(schema::key::maxCo);
-    std::snprintf(b, sizeof b, "%s, cells %g m near the water, adaptive dt (Courant %s), %d rank%s", app.c_str(),
-                  c.cell, co == c.cs.end() ? "?" : co->second.c_str(), static_cast<int>(*ranks),
-                  *ranks == 1. ? "" : "s");
-  } else {
-    std::snprintf(b, sizeof b, "%s, cells %g m, dt %.3g s, %d rank%s", app.c_str(), c.cell, c.dt,
-                  static_cast<int>(*ranks), *ranks == 1. ? "" : "s");
+    return fmt::format("{}, cells {:g} m near the water, adaptive dt (Courant {}), {} rank{}", app, c.cell,
+                       co == c.cs.end() ? "?" : co->second, n, n == 1 ? "" : "s");
   }
-  return b;
+  return fmt::format("{}, cells {:g} m, dt {:.3g} s, {} rank{}", app, c.cell, c.dt, n, n == 1 ? "" : "s");
 }
 
 /// The computing time at each sample: the solver log's ExecutionTime after

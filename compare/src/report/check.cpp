@@ -1,6 +1,7 @@
 /// \file check.cpp
 #include "impact/compare/check.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -203,16 +204,14 @@ std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<
             if (solver != "sph") continue;
             const auto fo = peak.find({"foam", c0, st});
             if (fo == peak.end()) continue;
-            char d[96];
-            std::snprintf(d, sizeof d, "c0 = %g, ST = %g s: |p_sph - p_foam| / p_J", c0, st);
+            const std::string d = fmt::format("c0 = {:g}, ST = {:g} s: |p_sph - p_foam| / p_J", c0, st);
             record(fmt_row(dir, "very_short.csv", d), std::abs(sp.first - fo->second.first) / sp.second, lim);
             ++n;
           }
         } else {  // sph, foam
           for (const auto& r : rows) {
             if (r.solver != k || !selected(r.st)) continue;
-            char d[96];
-            std::snprintf(d, sizeof d, "%s c0 = %g, ST = %g s: |p_p / p_J - 1|", k.c_str(), r.c0, r.st);
+            const std::string d = fmt::format("{} c0 = {:g}, ST = {:g} s: |p_p / p_J - 1|", k, r.c0, r.st);
             record(fmt_row(dir, "very_short.csv", d), std::abs(r.rel_err), lim);
             ++n;
           }
@@ -232,9 +231,8 @@ std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<
           for (const bool rms : {true, false}) {
             const std::optional<double>& lim = rms ? tp.rms : tp.peak;
             if (!lim) continue;
-            char d[128];
-            std::snprintf(d, sizeof d, "c0 = %g, %s, %s window: %s of the bed-probe difference / p_J", r.c0,
-                          p.c_str(), w.c_str(), rms ? "rms" : "peak");
+            const std::string d = fmt::format("c0 = {:g}, {}, {} window: {} of the bed-probe difference / p_J", r.c0,
+                          p, w, rms ? "rms" : "peak");
             record(fmt_row(dir, "wall_agreement.csv", d), rms ? r.rms_rel : r.peak_rel, *lim);
           }
         }
@@ -253,16 +251,14 @@ std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<
             b = r.foam.value_or(std::nan(""));
           }
         }
-        char d[128];
-        std::snprintf(d, sizeof d, "bed-probe impulse (y = %g m) over 0-%g s: |I_sph - I_foam| / |I_foam|", y, win);
+        const std::string d = fmt::format("bed-probe impulse (y = {:g} m) over 0-{:g} s: |I_sph - I_foam| / |I_foam|", y, win);
         record(fmt_row(dir, "wall_impulse.csv", d), rel(a, b), lim);
       } else if (k == "runup") {
         const ShortTermSeries& S = res.need(res.runup, "runup.csv");
         if (S.t.empty()) throw ReadError((dir / "runup.csv").string() + ": no rows");
-        char d[128];
-        std::snprintf(d, sizeof d, "run-up at t = %g s: |sph - foam| / foam", S.t.back());
+        std::string d = fmt::format("run-up at t = {:g} s: |sph - foam| / foam", S.t.back());
         record(fmt_row(dir, "runup.csv", d), rel(S.sph_runup.back(), S.foam_runup.back()), lim);
-        std::snprintf(d, sizeof d, "run-up two thick at t = %g s: |sph - foam| / foam", S.t.back());
+        d = fmt::format("run-up two thick at t = {:g} s: |sph - foam| / foam", S.t.back());
         record(fmt_row(dir, "runup.csv", d), rel(S.sph_runup_thick.back(), S.foam_runup_thick.back()), lim);
       } else if (k == "mean") {
         std::map<double, std::pair<double, double>> m;  // st -> (sph, foam)
@@ -273,16 +269,14 @@ std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<
         }
         if (m.empty()) record(fmt_row(dir, "short_term.csv", "no short-term rows"), std::nan(""), lim);
         else {
-          char d[128];
-          std::snprintf(d, sizeof d, "mean wall pressure near the still-water level: |sph - foam| / |foam|");
+          const std::string d = "mean wall pressure near the still-water level: |sph - foam| / |foam|";
           record(fmt_row(dir, "short_term.csv", d), rel(m.rbegin()->second.first, m.rbegin()->second.second), lim);
         }
       } else {  // mass
         const Record& s = res.need(res.foam_series, "series_foam.csv");
         if (s.t.size() < 2) throw ReadError(s.source + ": fewer than two rows");
         if (s.water_mass.size() != s.t.size()) throw ReadError(s.source + ": no column 'water_mass'");
-        char d[128];
-        std::snprintf(d, sizeof d, "OpenFOAM water mass at t = %g s against its first sample: relative change",
+        const std::string d = fmt::format("OpenFOAM water mass at t = {:g} s against its first sample: relative change",
                       s.t.back());
         record(fmt_row(dir, "series_foam.csv", d), rel(s.water_mass.back(), s.water_mass.front()), lim);
       }

@@ -2,6 +2,7 @@
 #include "impact/compare/solvers.hpp"
 #include "impact/compare/figures.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string g(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.8g", v);
-  return b;
-}
+std::string g(double v) { return fmt::format("{:.8g}", v); }
 
 /// t [ms] and the probe pressures over p_J, whitespace separated, NaN as "NaN".
 std::string probe_data(const Record& r, double pJ) {

@@ -47,25 +47,25 @@ std::string markdown(const Inputs& in, const Tables& T) {
   for (const Record* r : in.runs()) {
     if (r->pair_min.size() == r->t.size() && !r->t.empty()) {
       const auto it = std::min_element(r->pair_min.begin(), r->pair_min.end());
-      o << "- " << long_name(r->solver) << " nearest particle pair over the run: " << fmt("%.3f", *it / s.sph.d0)
-        << " d0 at t = " << fmt("%.4g", r->t[static_cast<std::size_t>(it - r->pair_min.begin())]) << " s\n";
+      o << "- " << long_name(r->solver) << " nearest particle pair over the run: " << str("{:.3f}", *it / s.sph.d0)
+        << " d0 at t = " << str("{:.4g}", r->t[static_cast<std::size_t>(it - r->pair_min.begin())]) << " s\n";
     }
     if (r->e_kinetic.size() == r->t.size() && r->t.size() > 1) {
       auto E = [&](std::size_t i) { return r->e_kinetic[i] + r->e_potential[i] + r->e_elastic[i]; };
       const std::size_t n = r->t.size() - 1;
       o << "- " << long_name(r->solver) << " energy budget: kinetic + potential + elastic "
-        << fmt("%.6g", E(0)) << " J/m at t = 0, " << fmt("%.6g", E(n)) << " J/m at " << fmt("%.3g", r->t[n])
-        << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << fmt("%.4g", r->e_elastic[n]) << " J/m)\n";
+        << str("{:.6g}", E(0)) << " J/m at t = 0, " << str("{:.6g}", E(n)) << " J/m at " << str("{:.3g}", r->t[n])
+        << " s (" << pct(E(n) / E(0) - 1.) << "; elastic " << str("{:.4g}", r->e_elastic[n]) << " J/m)\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
       const double v0 = s.geometry.h0 * s.geometry.water_length();
-      o << "- " << long_name(r->solver) << " water volume: " << fmt("%+.4f %%", 100. * (r->water_volume.back() / v0 - 1.))
-        << " of h0 column at " << fmt("%.3g", r->t.back()) << " s (it grows where the water is in tension: "
+      o << "- " << long_name(r->solver) << " water volume: " << str("{:+.4f} %", 100. * (r->water_volume.back() / v0 - 1.))
+        << " of h0 column at " << str("{:.3g}", r->t.back()) << " s (it grows where the water is in tension: "
         << "cavitated water, or water created at pMin by a solver that clips there)\n";
     }
     if (r->water_mass.size() == r->t.size() && r->t.size() > 1)
-      o << "- " << long_name(r->solver) << " water mass: " << fmt("%+.4f %%", 100. * (r->water_mass.back() / r->water_mass.front() - 1.))
-        << " from the first sample to " << fmt("%.3g", r->t.back()) << " s\n";
+      o << "- " << long_name(r->solver) << " water mass: " << str("{:+.4f} %", 100. * (r->water_mass.back() / r->water_mass.front() - 1.))
+        << " from the first sample to " << str("{:.3g}", r->t.back()) << " s\n";
   }
   o << "\n## Very short term: peak of the pressure field p_p [MPa] (error against p_J)\n\n";
   std::vector<std::string> solvers;
@@ -77,7 +77,7 @@ std::string markdown(const Inputs& in, const Tables& T) {
   for (std::size_t i = 0; i < solvers.size(); ++i) o << "---|";
   o << "\n";
   for (double st : very_short_times(s)) {
-    o << "| " << num(s.fluid.c0) << " | " << fmt("%.1e", st) << " |";
+    o << "| " << num(s.fluid.c0) << " | " << str("{:.1e}", st) << " |";
     for (const auto& n : solvers) {
       auto it = std::find_if(T.very_short.begin(), T.very_short.end(),
                              [&](const VeryShortRow& r) { return r.solver == n && r.st == st; });
@@ -95,18 +95,18 @@ std::string markdown(const Inputs& in, const Tables& T) {
     << " m): difference over windows, in % of p_J\n\n"
        "| pair | window | t [ms] | RMS | peak | samples |\n|---|---|---|---|---|---|\n";
   for (const auto& r : T.wall_agreement)
-    o << "| " << r.pair << " | " << r.window << " | " << fmt("%.3f", 1e3 * r.t0) << " - "
-      << fmt("%.3f", 1e3 * r.t1) << " | " << fmt("%.2f", 100. * r.rms_rel) << " | "
-      << fmt("%.2f", 100. * r.peak_rel) << " | " << r.samples << " |\n";
+    o << "| " << r.pair << " | " << r.window << " | " << str("{:.3f}", 1e3 * r.t0) << " - "
+      << str("{:.3f}", 1e3 * r.t1) << " | " << str("{:.2f}", 100. * r.rms_rel) << " | "
+      << str("{:.2f}", 100. * r.peak_rel) << " | " << r.samples << " |\n";
   o << "\nplateau: 0.1-0.9 h0/c0 (the bed holds p_J); relief: 1.05-1.4 h0/c0 (the surface "
        "rarefaction arrives); all: from impact to min(1 ms, 2 L/c0, end of run).\n\n";
 
   if (!T.impulse.empty()) {
     o << "## Wall pressure impulse [Pa s] (hydrostatic part removed)\n\n"
          "| y [m] | window [ms] | Cooker-Peregrine P(y) | acoustic series | SPH | OpenFOAM |\n|---|---|---|---|---|---|\n";
-    auto pas = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.1f", *v) : "-"; };
+    auto pas = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? str("{:.1f}", *v) : "-"; };
     for (const auto& r : T.impulse)
-      o << "| " << (std::isfinite(r.y) ? num(r.y) : "whole wall [N s/m]") << " | " << fmt("%.3g", 1e3 * r.window_s)
+      o << "| " << (std::isfinite(r.y) ? num(r.y) : "whole wall [N s/m]") << " | " << str("{:.3g}", 1e3 * r.window_s)
         << " | " << pas(r.cooker_peregrine) << " | " << pas(r.acoustic) << " | " << pas(r.sph) << " | "
         << pas(r.foam) << " |\n";
     o << "\nP(y) is the limit of the acoustic impulse for long times; over a window of a few h0/c0 "
@@ -117,11 +117,11 @@ std::string markdown(const Inputs& in, const Tables& T) {
   o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
        "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | mean 6-10 ms [Pa] | v0 x 1.01 change | CT [s] | status |\n"
        "|---|---|---|---|---|---|---|---|---|\n";
-  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
+  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? str("{:.4g}", *v) : "-"; };
   for (const auto& r : T.short_term)
     o << "| " << long_name(r.solver) << " | " << num(r.st) << " | " << g4(r.peak_pa) << " | " << g4(r.peak_abs_pa)
       << " | " << g4(r.y_m) << " | " << g4(r.mean_pa) << " | "
-      << (r.repro_rel ? fmt("%.1f %%", 100. * *r.repro_rel) : "-") << " | " << g4(r.ct_s) << " | " << r.status
+      << (r.repro_rel ? str("{:.1f} %", 100. * *r.repro_rel) : "-") << " | " << g4(r.ct_s) << " | " << r.status
       << " |\n";
   o << "\nAbsolute = gauge + [fluid] p_atm = " << num(s.fluid.p_atm) << " Pa. "
     << (s.physics.pressure_floor ? "Cavitation floor on: no water pressure below p_vapour - p_atm = " +
@@ -167,7 +167,7 @@ namespace {
 std::string experiment_markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
   std::ostringstream o;
-  auto pc = [](double f) { return fmt("%g %%", 100. * f); };
+  auto pc = [](double f) { return str("{:g} %", 100. * f); };
   o << "## Against experiment (dam_break.csv)\n\n";
   if (!in.experiment) {
     o << "No experiment data was read (compare report --data DIR).\n";
@@ -188,9 +188,9 @@ std::string experiment_markdown(const Inputs& in, const Tables& T) {
   else
     o << "Lobovsky et al. (2014), H = 0.3 m: the far-wall pressure p / (rho0 g H) against t sqrt(g / H) at the "
          "sensors' heights (y [m]; a dry probe reads 0). peak_p: the largest pressure within "
-      << fmt("%g", kImpactSpan) << " of the first time it reaches " << fmt("%g", kImpactLevel)
-      << " (the first peak), peak_t: when; mean_3_5: the time mean over " << fmt("%g", kMeanFrom)
-      << " <= t sqrt(g / H) <= " << fmt("%g", kMeanTo)
+      << str("{:g}", kImpactSpan) << " of the first time it reaches " << str("{:g}", kImpactLevel)
+      << " (the first peak), peak_t: when; mean_3_5: the time mean over " << str("{:g}", kMeanFrom)
+      << " <= t sqrt(g / H) <= " << str("{:g}", kMeanTo)
       << ". Sensor 2 (0.015 m) is held to the experiment's 2.5-97.5 % band over its repeated runs (the band's "
          "first peaks, the band's means), its peak time to the median's within "
       << pc(kPeakTimeTol)
@@ -207,7 +207,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
   const auto& G = s.geometry;
   std::ostringstream o;
-  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? fmt("%.4g", *v) : "-"; };
+  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? str("{:.4g}", *v) : "-"; };
   o << "# " << s.name << ": tables\n\n";
   const bool tank = G.tank();
   o << "Scene file `" << in.scene_file << "`: ";
@@ -215,7 +215,7 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
     o << "a tank 0 <= x <= " << num(G.L) << " m, the water column " << num(G.water_length()) << " m long and " << num(G.h0)
       << " m deep at v0 = " << num(G.v0) << " m/s collapsing against the wall at x = L";
   else
-    o << "inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0) << " m/s (Fr = " << fmt("%.3g", s.froude())
+    o << "inflow of h0 = " << num(G.h0) << " m at v0 = " << num(G.v0) << " m/s (Fr = " << str("{:.3g}", s.froude())
       << ") from x = 0 against the wall at x = L = " << num(G.L) << " m";
   o << ", to " << num(s.run.end_time) << " s; incompressible flow (OpenFOAM interFoam; SPH with the artificial "
     << "sound speed c0 = " << num(s.fluid.c0) << " m/s).\n\n";
@@ -228,13 +228,13 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
     if (r->mach.size() == r->t.size() && !r->t.empty()) {
       const double m = *std::max_element(r->mach.begin(), r->mach.end());
       const double d = *std::max_element(r->drho_max.begin(), r->drho_max.end());
-      o << "- " << long_name(r->solver) << " compressibility: largest Mach number " << fmt("%.3f", m)
-        << ", largest |rho/rho0 - 1| " << fmt("%.2f %%", 100. * d) << "\n";
+      o << "- " << long_name(r->solver) << " compressibility: largest Mach number " << str("{:.3f}", m)
+        << ", largest |rho/rho0 - 1| " << str("{:.2f} %", 100. * d) << "\n";
     }
     if (r->water_volume.size() == r->t.size() && !r->t.empty()) {
       const double expected = G.h0 * G.water_length() + (s.physics.inflow ? G.h0 * G.v0 * r->t.back() : 0.);
-      o << "- " << long_name(r->solver) << " water volume at " << fmt("%.3g", r->t.back()) << " s: "
-        << fmt("%.5g", r->water_volume.back()) << " m2/m against h0 (column + v0 t) = " << fmt("%.5g", expected) << " ("
+      o << "- " << long_name(r->solver) << " water volume at " << str("{:.3g}", r->t.back()) << " s: "
+        << str("{:.5g}", r->water_volume.back()) << " m2/m against h0 (column + v0 t) = " << str("{:.5g}", expected) << " ("
         << pct(r->water_volume.back() / expected - 1.) << ")\n";
     }
   }
@@ -248,26 +248,26 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
       << g4(r.h1_m) << " | " << g4(r.h1_far_m) << " | " << g4(r.bore_speed_mps) << " | " << g4(r.wall_force_npm)
       << " | " << g4(r.ct_s) << " | " << r.status << " |\n";
   if (!tank)
-    o << "| shallow-water jump | reflected bore | - | - | " << fmt("%.4g", b.h1) << " | " << fmt("%.4g", b.h1) << " | "
-      << fmt("%.4g", b.speed) << " | " << fmt("%.4g", b.wall_force) << " (rho0 g h1^2/2) | - | theory |\n";
+    o << "| shallow-water jump | reflected bore | - | - | " << str("{:.4g}", b.h1) << " | " << str("{:.4g}", b.h1) << " | "
+      << str("{:.4g}", b.speed) << " | " << str("{:.4g}", b.wall_force) << " (rho0 g h1^2/2) | - | theory |\n";
   o << "\nThe bore passes a gauge when the depth there, averaged over 0.1 s, crosses (h0 + h1)/2 of the theory's h1; its speed is "
        "the gauges' distance over the time between; h1 is the mean depth at the gauge nearest the wall from "
        "the time the bore passed the next one to the end (further up: from as long again after). The wall "
        "force is the mean over the run's last 0.1 s. The status judges a reflected bore against theory: "
-    << fmt("%.0f", 100. * kBoreHeightTol) << " % on h1, " << fmt("%.0f", 100. * kBoreSpeedTol) << " % on the speed, "
-    << fmt("%.0f", 100. * kBoreForceTol) << " % on the force.\n\n";
+    << str("{:.0f}", 100. * kBoreHeightTol) << " % on h1, " << str("{:.0f}", 100. * kBoreSpeedTol) << " % on the speed, "
+    << str("{:.0f}", 100. * kBoreForceTol) << " % on the force.\n\n";
   bool jet = false;
   for (const auto& r : T.long_term) jet = jet || r.regime == "jet";
   if (jet) {
     o << "## The jet's sheet against the pressure impulse\n\n"
          "| solver | first column from the wall [m] | pressure-impulse surface speed there [m/s] | run-up rate over "
-      << fmt("%.3g", G.h0 / G.v0 / 8.) << "-" << fmt("%.3g", 5. * G.h0 / G.v0 / 8.)
+      << str("{:.3g}", G.h0 / G.v0 / 8.) << "-" << str("{:.3g}", 5. * G.h0 / G.v0 / 8.)
       << " s [m/s] | ratio |\n|---|---|---|---|---|\n";
     for (const auto& r : T.long_term) {
       if (r.regime != "jet") continue;
-      o << "| " << long_name(r.solver) << " | " << fmt("%.4g", r.first_column_m) << " | "
-        << fmt("%.4g", r.sheet_speed_theory_mps) << " | " << g4(r.sheet_speed_mps) << " | "
-        << (r.sheet_speed_mps ? fmt("%.2f", *r.sheet_speed_mps / r.sheet_speed_theory_mps) : std::string("-"))
+      o << "| " << long_name(r.solver) << " | " << str("{:.4g}", r.first_column_m) << " | "
+        << str("{:.4g}", r.sheet_speed_theory_mps) << " | " << g4(r.sheet_speed_mps) << " | "
+        << (r.sheet_speed_mps ? str("{:.2f}", *r.sheet_speed_mps / r.sheet_speed_theory_mps) : std::string("-"))
         << " |\n";
     }
     o << "\nIn the incompressible limit the sudden stop leaves the free surface at a distance x from the wall "
@@ -283,16 +283,16 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
          "| t [s] | kinetic + potential + elastic [J/m] | brought in by the inflow [J/m] | taken out [J/m] | "
          "dissipated [J/m] |\n|---|---|---|---|---|\n";
     for (std::size_t i : {std::size_t{0}, n})
-      o << "| " << fmt("%.3g", E->t[i]) << " | " << fmt("%.6g", E->kinetic[i] + E->potential[i] + E->elastic[i])
-        << " | " << fmt("%.6g", E->inflow[i]) << " | " << fmt("%.6g", E->removed[i]) << " | "
-        << fmt("%.6g", E->dissipated[i]) << " |\n";
+      o << "| " << str("{:.3g}", E->t[i]) << " | " << str("{:.6g}", E->kinetic[i] + E->potential[i] + E->elastic[i])
+        << " | " << str("{:.6g}", E->inflow[i]) << " | " << str("{:.6g}", E->removed[i]) << " | "
+        << str("{:.6g}", E->dissipated[i]) << " |\n";
     o << "\nDissipated: E(0) + inflow - taken out - E(t), the inflow counting each entering particle's "
          "kinetic, potential and elastic energy and the flow work across x = 0 (v0 times the pressure force "
          "on the section). Over the run: "
-      << fmt("%.4g", E->loss_rate) << " W/m, " << fmt("%.2f %%", 100. * E->loss_fraction)
-      << " of E(0) + inflow (E(0) = " << fmt("%.6g", E0) << " J/m).";
+      << str("{:.4g}", E->loss_rate) << " W/m, " << str("{:.2f} %", 100. * E->loss_fraction)
+      << " of E(0) + inflow (E(0) = " << str("{:.6g}", E0) << " J/m).";
     if (E->jump_rate > 0.)
-      o << " The theory's bore dissipates " << fmt("%.4g", E->jump_rate)
+      o << " The theory's bore dissipates " << str("{:.4g}", E->jump_rate)
         << " W/m (rho0 g h0 (v0 + w) (h1 - h0)^3 / (4 h0 h1)) once formed: the rest is the scheme's loss.";
     o << "\n";
   }

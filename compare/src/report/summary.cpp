@@ -3,6 +3,7 @@
 #include "impact/compare/summary.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -22,13 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string f(const char* spec, double v) {
-  if (!std::isfinite(v)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, spec, v);
-  return b;
-}
-std::string f(const char* spec, const std::optional<double>& v) { return v ? f(spec, *v) : "-"; }
+/// v by a {fmt} spec, "-" for no value.
+std::string f(fmt::format_string<double> spec, double v) { return std::isfinite(v) ? fmt::vformat(spec, fmt::make_format_args(v)) : "-"; }
+std::string f(fmt::format_string<double> spec, const std::optional<double>& v) { return v ? f(spec, *v) : "-"; }
 
 std::string rel_path(const fs::path& p, const fs::path& base) { return fs::relative(p, base).generic_string(); }
 
@@ -77,7 +74,7 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
   md << "## Runs\n\n| scene | solver | settings | CT [s] | steps |\n|---|---|---|---|---|\n";
   for (const auto& s : scenes)
     for (const auto& r : s.runs)
-      md << "| " << s.name << " | " << short_name(r.solver) << " | " << r.settings << " | " << f("%.1f", r.ct_s)
+      md << "| " << s.name << " | " << short_name(r.solver) << " | " << r.settings << " | " << f("{:.1f}", r.ct_s)
          << " | " << r.steps << " |\n";
 
   // Very short term: Table 1 of every scene together.
@@ -99,19 +96,19 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
       vs_all << s.name << "," << columns::line(columns::very_short, r) << "\n";
     }
     for (const auto& [st, row] : by_st) {
-      md << "| " << s.name << " | " << f("%.0f", c0) << " | " << f("%.1e", st) << " |";
+      md << "| " << s.name << " | " << f("{:.0f}", c0) << " | " << f("{:.1e}", st) << " |";
       for (const char* solver : {"sph", "foam", "paper-sph", "paper-flow3d"}) {
         const auto it = row.find(solver);
         if (it == row.end()) md << " - |";
-        else md << " " << f("%.2f", it->second.p / 1e6) << " (" << f("%+.1f %%", 100. * it->second.err) << "), CT "
-                << f("%.3g", it->second.ct) << " s |";
+        else md << " " << f("{:.2f}", it->second.p / 1e6) << " (" << f("{:+.1f} %", 100. * it->second.err) << "), CT "
+                << f("{:.3g}", it->second.ct) << " s |";
       }
-      md << " " << f("%.2f", pJ / 1e6) << " |\n";
+      md << " " << f("{:.2f}", pJ / 1e6) << " |\n";
       if (std::abs(st - 5e-4) < 1e-12) {
-        para << "At c0 = " << f("%.0f", c0) << " m/s and ST = 5e-4 s";
+        para << "At c0 = " << f("{:.0f}", c0) << " m/s and ST = 5e-4 s";
         for (const char* solver : {"sph", "foam", "paper-sph", "paper-flow3d"}) {
           const auto it = row.find(solver);
-          if (it != row.end()) para << ", " << short_name(solver) << " " << f("%+.1f %%", 100. * it->second.err);
+          if (it != row.end()) para << ", " << short_name(solver) << " " << f("{:+.1f} %", 100. * it->second.err);
         }
         para << " from p_J. ";
       }
@@ -148,7 +145,7 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
        << " comparisons meet the targets of `" << targets.filename().string()
        << "` (each number is justified in that file)" << (miss ? "; these miss:" : ".") << "\n\n";
     for (const auto& r : results)
-      if (!r.pass) md << "- " << r.what << " = " << f("%.4g", r.value) << " (target " << f("%.4g", r.limit) << ")\n";
+      if (!r.pass) md << "- " << r.what << " = " << f("{:.4g}", r.value) << " (target " << f("{:.4g}", r.limit) << ")\n";
     md << "\n";
   }
 
@@ -169,7 +166,7 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
       for (const char* w : {"plateau", "relief", "all"}) {
         const auto it = by_pair[pair].find(w);
         if (it == by_pair[pair].end()) md << " - |";
-        else md << " " << f("%.2f", 100. * it->second.first) << " (" << f("%.1f", 100. * it->second.second) << ") |";
+        else md << " " << f("{:.2f}", 100. * it->second.first) << " (" << f("{:.1f}", 100. * it->second.second) << ") |";
       }
       md << "\n";
     }
@@ -188,9 +185,9 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
   for (const auto& s : scenes)
     for (const auto& r : s.st) {
       short_run += r.status == "ok" || r.status == "not reproducible";
-      md << "| " << s.name << " | " << short_name(r.solver) << " | " << csv_field(r.st) << " | " << f("%.4g", r.peak_pa)
-         << " | " << f("%.4g", r.peak_abs_pa) << " | " << f("%.3g", r.y_m) << " | " << f("%.4g", r.mean_pa) << " | "
-         << (r.repro_rel ? f("%.1f %%", 100. * *r.repro_rel) : "-") << " | " << r.status << " |\n";
+      md << "| " << s.name << " | " << short_name(r.solver) << " | " << csv_field(r.st) << " | " << f("{:.4g}", r.peak_pa)
+         << " | " << f("{:.4g}", r.peak_abs_pa) << " | " << f("{:.3g}", r.y_m) << " | " << f("{:.4g}", r.mean_pa) << " | "
+         << (r.repro_rel ? f("{:.1f} %", 100. * *r.repro_rel) : "-") << " | " << r.status << " |\n";
     }
   md << "\n" << (short_run ? "The suite's rows are the largest wall pressure over the probes within h0/4 of the "
                              "still-water level; \"not reproducible\" where the run repeated with v0 x 1.01 moves "
@@ -207,11 +204,11 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
   for (const auto& s : scenes)
     for (const auto& r : s.lt) {
       ++long_run;
-      md << "| " << s.name << " | " << short_name(r.solver) << " | " << f("%.3g", r.fr) << " | " << r.regime << " | "
-         << f("%.3g", r.runup_m) << " | " << f("%.3g", r.runup_t_s) << " | " << f("%.4g", r.h1_m) << " | "
-         << f("%.4g", r.h1_theory_m) << " | " << f("%.4g", r.bore_speed_mps) << " | "
-         << f("%.4g", r.bore_speed_theory_mps) << " | " << f("%.4g", r.wall_force_npm) << " | "
-         << f("%.4g", r.ref_force_npm) << " | " << f("%.1f", r.ct_s) << " | " << r.status << " |\n";
+      md << "| " << s.name << " | " << short_name(r.solver) << " | " << f("{:.3g}", r.fr) << " | " << r.regime << " | "
+         << f("{:.3g}", r.runup_m) << " | " << f("{:.3g}", r.runup_t_s) << " | " << f("{:.4g}", r.h1_m) << " | "
+         << f("{:.4g}", r.h1_theory_m) << " | " << f("{:.4g}", r.bore_speed_mps) << " | "
+         << f("{:.4g}", r.bore_speed_theory_mps) << " | " << f("{:.4g}", r.wall_force_npm) << " | "
+         << f("{:.4g}", r.ref_force_npm) << " | " << f("{:.1f}", r.ct_s) << " | " << r.status << " |\n";
     }
   md << "\n" << (long_run ? "The reflected bore against the shallow-water jump (h1, w) and the wall force at the end "
                             "against rho0 g h1^2 / 2; the SPH energy budget is in each long-term scene's tables.md "

@@ -6,7 +6,7 @@
 #include "impact/scene/format.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 #include <limits>
 #include <optional>
 #include <string>
@@ -19,14 +19,11 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 inline std::string num(double v) { return csv_field(v); }
 inline std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
 
-inline std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+/// v formatted by a {fmt} spec.
+inline std::string str(fmt::format_string<double> f, double v) { return fmt::vformat(f, fmt::make_format_args(v)); }
 
-inline std::string pct(double rel) { return std::isfinite(rel) ? fmt("%+.1f %%", 100. * rel) : "-"; }
-inline std::string mpa(double pa) { return std::isfinite(pa) ? fmt("%.3f", pa / 1e6) : "-"; }
-inline std::string seconds(const std::optional<double>& s) { return s && std::isfinite(*s) ? fmt("%.3g", *s) : "-"; }
+inline std::string pct(double rel) { return std::isfinite(rel) ? str("{:+.1f} %", 100. * rel) : "-"; }
+inline std::string mpa(double pa) { return std::isfinite(pa) ? str("{:.3f}", pa / 1e6) : "-"; }
+inline std::string seconds(const std::optional<double>& s) { return s && std::isfinite(*s) ? str("{:.3g}", *s) : "-"; }
 
 }  // namespace impact::compare::text

@@ -224,12 +224,16 @@ std::string csv(const Series<S, N>& t, const S& s) {
   std::string o;
   for (const auto& c : t.columns)
     if (c.always || (s.*(c.member)).size() == n) {
-      o += (cols.empty() ? "" : ",") + std::string(c.name);
+      if (!cols.empty()) o += ',';
+      o += c.name;
       cols.push_back(&(s.*(c.member)));
     }
   o += "\n";
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < cols.size(); ++k) o += (k ? "," : "") + detail::num((*cols[k])[i]);
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      if (k) o += ',';
+      o += detail::num((*cols[k])[i]);
+    }
     o += "\n";
   }
   return o;

@@ -5,6 +5,7 @@
 ///        ParaView then shows through the XDMF index.
 #pragma once
 
+#include <fmt/format.h>
 #include <cstdio>
 #include <string>
 
@@ -94,9 +95,7 @@ inline constexpr const char* type = "type";                                ///< 
 inline constexpr const char* id = "id";                                    ///< uint32 identity
 /// The group of snapshot k, e.g. "snapshots/0003".
 inline std::string path(std::size_t k) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%s/%04zu", group, k);
-  return b;
+  return fmt::format("{}/{:04d}", group, k);
 }
 }  // namespace snapshot
 
