@@ -41,11 +41,6 @@ compare::Record made_run(compare::Record r, const scene::Scene& s, const std::st
   return r;
 }
 
-/// A run that is the acoustic series itself, its field peak p_J times `peak`.
-compare::Record ideal_run(const scene::Scene& s, const std::string& solver, double peak) {
-  return made_run(compare::make_inputs(s, "strip", std::nullopt, std::nullopt).acoustic, s, solver, "ideal", peak);
-}
-
 /// A closed-form run: the wall holds Joukowsky at every probe for the whole
 /// run (p_J above the hydrostatic pressure), its field peak p_J times `peak`.
 /// Causality makes it the strip's solution at height y until the free
@@ -132,16 +127,19 @@ TEST(Tables, AcousticReferenceHoldsJoukowskyAtTheBedUntilTheAcousticTime) {
 TEST(Check, PassesRowsInsideAndNamesEveryRowOutside) {
   const scene::Scene s = strip();
   const fs::path dir = temp_dir("check");
-  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.06));
+  // Two closed-form runs: the wall at Joukowsky, field peaks p_J and 1.06 p_J.
+  const auto in = compare::make_inputs(s, "strip", joukowsky_run(s, "sph", 1.), joukowsky_run(s, "foam", 1.06));
   compare::write_tables(in, compare::make_tables(in), dir);
   write(dir / "tol.toml", R"(
 [very_short]
-sph = 0.01        # the ideal run sits on p_J
+sph = 0.01        # the run's peak is p_J
 foam = 0.05       # 6 % high: out
 sph-foam = 0.10   # 6 % apart: in
 [wall_agreement.plateau]
-sph-acoustic = { rms = 0.001, peak = 0.001 }
-sph-foam = { rms = 0.001 }
+sph-acoustic = { rms = 0.01, peak = 0.01 }  # before the surface is heard the strip holds p_J: in
+sph-foam = { rms = 0.001 }                  # the same wall pressure: in
+[wall_agreement.relief]
+sph-acoustic = { rms = 0.1 }  # the strip has relieved, the run has not: out
 )");
   const auto res = compare::check(dir / "tol.toml", {dir});
   int fails = 0, foam_fails = 0;
@@ -149,9 +147,12 @@ sph-foam = { rms = 0.001 }
     fails += !r.pass;
     if (!r.pass && r.what.find("foam c0 = 1400") != std::string::npos) ++foam_fails;
   }
+  int relief_fails = 0;
+  for (const auto& r : res) relief_fails += !r.pass && r.what.find("relief window") != std::string::npos;
   EXPECT_EQ(foam_fails, 2);  // both very-short STs
-  EXPECT_EQ(fails, 2);
-  EXPECT_EQ(res.size(), 2u + 2u + 2u + 2u + 1u);
+  EXPECT_EQ(relief_fails, 1);
+  EXPECT_EQ(fails, 3);
+  EXPECT_EQ(res.size(), 2u + 2u + 2u + 2u + 1u + 1u);
 
   // Selecting one ST checks that ST's rows only.
   write(dir / "tol_st.toml", "[very_short]\nst = [3.0e-4]\nfoam = 0.05\n");
@@ -278,7 +279,7 @@ TEST(Results, AFolderReadsBackIntoTheRowsItWasWrittenFrom) {
 TEST(Summary, CollectsEveryScenesRowsAndListsTheMissedTargets) {
   const scene::Scene s = strip();
   const fs::path dir = temp_dir("summary"), scene_dir = dir / "strip";
-  const auto in = compare::make_inputs(s, "strip", ideal_run(s, "sph", 1.), ideal_run(s, "foam", 1.06));
+  const auto in = compare::make_inputs(s, "strip", joukowsky_run(s, "sph", 1.), joukowsky_run(s, "foam", 1.06));
   compare::write_tables(in, compare::make_tables(in), scene_dir);
   write(dir / "targets.toml", "[very_short]\nst = [5.0e-4]\nsph = 0.01\nfoam = 0.05\n");
   compare::write_summary({scene_dir}, dir, dir / "targets.toml");
