@@ -12,11 +12,11 @@
 /// period for water behind free-slip walls. Everything above that is the
 /// scheme's.
 ///
-/// The scheme is a scene file's (default scenes/long-fr0.1.toml, the shipped
-/// long-term scheme): its [fluid] gamma and nu, [physics] terms, [sph] and
-/// [checks] keys; the geometry is the tank's own, and the scene's c0 is scaled
-/// from its depth h0 to H at the same c0 / sqrt(g h0) (25 m/s = 11.3 sqrt(g H)
-/// for the default scene, whose h0 is H). What is measured:
+/// The scheme is a scene file's (default scenes/dambreak-lobovsky.toml, the
+/// shipped long-time scheme): its [fluid] gamma and nu, [physics] terms, [sph]
+/// and [checks] keys; the geometry is the tank's own, and the scene's c0 is
+/// scaled from its depth h0 to H at the same c0 / sqrt(g h0) (20 sqrt(g H)
+/// for the default scene). What is measured:
 ///  - the loss per period from the peaks of the kinetic energy (twice a
 ///    period): 1 - (E_last / E_first)^(1 / periods between them);
 ///  - the loss per period from the fitted mode: the amplitude A(t) of
@@ -331,14 +331,14 @@ void print_budget(const char* what, const Run& r, double e_wave) {
 int main(int argc, char** argv) {
   CLI::App app{"The SPH scheme's energy loss on a standing wave (the first mode of a closed tank).",
                "standing_wave"};
-  std::string scene_path = std::string(IMPACT_SOURCE_DIR) + "/scenes/long-fr0.1.toml";
+  std::string scene_path = std::string(IMPACT_SOURCE_DIR) + "/scenes/dambreak-lobovsky.toml";
   int periods = 5, power_every = 10;
   double h_over_d0 = 0.;
   std::string kernel;
   std::vector<std::string> sets;
   bool still = false;
   std::string series;
-  app.add_option("--scene", scene_path, "Scene file whose scheme runs (default: scenes/long-fr0.1.toml)")
+  app.add_option("--scene", scene_path, "Scene file whose scheme runs (default: scenes/dambreak-lobovsky.toml, the long-time scheme)")
       ->type_name("FILE");
   app.add_option("--periods", periods, "Wave periods to run (default 5)")->check(CLI::Range(1, 1000));
   app.add_option("--h-over-d0", h_over_d0, "[sph] h_over_d0 (default: the scene's)")->check(CLI::PositiveNumber);
