@@ -12,6 +12,12 @@ if(IMPACT_BUILD_BENCH)
   target_link_libraries(bench_sph PRIVATE impact::sph benchmark::benchmark impact::fast)
   target_compile_definitions(bench_sph PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+  # The pair pass against the machine's measured bandwidth and peak flops
+  # (run by hand: build/bench/pair_pass).
+  add_executable(pair_pass pair_pass.cpp)
+  target_link_libraries(pair_pass PRIVATE impact::sph CLI11::CLI11 OpenMP::OpenMP_CXX impact::fast impact::warnings)
+  target_compile_definitions(pair_pass PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   # The scheme's energy loss on a standing wave, with its energy budget per
   # term (run by hand: build/bench/standing_wave --help).
   add_executable(standing_wave standing_wave.cpp)

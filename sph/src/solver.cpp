@@ -216,6 +216,12 @@ const Rates& Solver::compute_rates_now() {
   return rates_;
 }
 
+std::uint64_t Solver::rate_pass(bool with_shift_sums) {
+  const std::uint64_t before = pairs_;
+  rates(rates_, with_shift_sums);
+  return pairs_ - before;
+}
+
 Real Solver::nearest_pair() const {
   Real r2 = std::numeric_limits<Real>::infinity();
   const auto n = static_cast<std::ptrdiff_t>(P_.size());

@@ -89,6 +89,15 @@ class Solver {
   /// \brief Rates of the current state (for tests).
   const Rates& compute_rates_now();
 
+  /// \brief One rate evaluation on the pair list as it stands (no rebuild,
+  ///        no state refresh): the pass each half step runs, the predictor's
+  ///        (`with_shift_sums` false) or the corrector's, which also sums the
+  ///        shifting where the scene shifts. For benchmarks; returns the
+  ///        pairs visited.
+  std::uint64_t rate_pass(bool with_shift_sums);
+  /// Entries of the pair list (pairs within the radius plus its skin).
+  [[nodiscard]] std::size_t pair_list_entries() const noexcept { return pairs_list_.size(); }
+
   /// \brief The power of each term the scene has on, in the current state,
   ///        for an energy budget: per term, one pair pass with that term
   ///        alone, then sum over the fluid of m (u ax + v ay) + m (p / rho)
