@@ -7,7 +7,7 @@
 ///        shipped term set (the paper's scene, the long-time scheme of the
 ///        Fr = 2.86 jet, the Lobovsky dam break), one rate evaluation on the
 ///        pair list as it stands, the predictor's and the corrector's (with
-///        the shifting's sums where the scene shifts): ns per pair, pairs
+///        the shifting's sums where the scene shifts every particle): ns per pair, pairs
 ///        per second per core, and the pass's roofline bound, the larger of
 ///        its compulsory memory traffic over the bandwidth and its
 ///        arithmetic over the peak.
@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
         best = std::min(best, seconds_since(t0));
       }
       const double p = static_cast<double>(pairs);
-      const double flops = t.flops + (corrector && s.physics.shifting ? kShiftSums : 0.);
+      const bool sums = corrector && s.physics.shifting && s.sph.shifting_scope == impact::scene::ShiftingScope::all;
+      const double flops = t.flops + (sums ? kShiftSums : 0.);
       const double mem_ns = 1e9 * bytes / p / bwn, flop_ns = 1e9 * flops / fln;
       const double ns = 1e9 * best / p;
       std::printf("%-30s %9.0f %9.0f %7s %12.2f %9.2f %11.1f %9.2f %9.2f %7.1f\n", t.name, n, p,

@@ -191,3 +191,39 @@ TEST(Shifting, NearSurfaceIsTheKernelsReachOfTheSurface) {
     EXPECT_LT(dx, 0.) << "h/d0 " << ratio << ": moved back from its neighbour";
   }
 }
+
+TEST(Shifting, GatheredSumsAreThePairPassSums) {
+  // The tension-only scope gathers a particle's sums from its neighbours;
+  // they must be the sums the pair pass forms for both particles of each
+  // pair at once, on a disordered cloud with a density gradient.
+  Cloud c;
+  unsigned state = 12345u;
+  auto jitter = [&] {
+    state = state * 1664525u + 1013904223u;
+    return (static_cast<Real>(state >> 8) / static_cast<Real>(1u << 24) - 0.5) * 0.3 * d0;
+  };
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) c.add(i * d0 + jitter(), j * d0 + jitter(), rho0 * (1. + 0.01 * j));
+  const auto s = term();
+  const Kernel W(h);
+  const auto S = sums(c, s);
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    ShiftSum g;
+    for (std::size_t j = 0; j < c.x.size(); ++j) {
+      const Real rx = c.x[i] - c.x[j], ry = c.y[i] - c.y[j], r2 = rx * rx + ry * ry;
+      if (j == i || r2 >= W.support() * W.support()) continue;
+      const Real r = std::sqrt(r2);
+      s.gather(c.sides[i], c.sides[j], rx, ry, r2, W.W(r), W.F(r, 1. / r), g);
+    }
+    const Real scale = 1. / d0;  // the gradient sums' size [1/m]
+    EXPECT_NEAR(g.gx, S[i].gx, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.gy, S[i].gy, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.nx, S[i].nx, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.ny, S[i].ny, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.cx, S[i].cx, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.cy, S[i].cy, 1e-12 * scale) << i;
+    EXPECT_NEAR(g.rx, S[i].rx, 1e-12 * rho0 * scale) << i;
+    EXPECT_NEAR(g.ry, S[i].ry, 1e-12 * rho0 * scale) << i;
+    EXPECT_NEAR(g.divr, S[i].divr, 1e-12) << i;
+  }
+}

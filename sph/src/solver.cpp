@@ -77,7 +77,10 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
                    (s.sph.riemann_continuity ? kRiemannContinuity : 0) |
                    (s.sph.boundary == scene::Boundary::riemann ? kMirrorWall : 0);
   pass_ = table[static_cast<std::size_t>(mask)];
-  pass_shift_ = table[static_cast<std::size_t>(mask | (s.physics.shifting ? kShiftSums : 0))];
+  // The shifting's sums ride on the corrector's pass when every particle is
+  // shifted; in tension only, shift() gathers them for those particles alone.
+  shift_all_ = s.physics.shifting && s.sph.shifting_scope == scene::ShiftingScope::all;
+  pass_shift_ = table[static_cast<std::size_t>(mask | (shift_all_ ? kShiftSums : 0))];
 
   const std::size_t n = P_.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -188,7 +191,7 @@ std::uint64_t Solver::pair_pass(Rates& out) {
 
 Real Solver::rates(Rates& out, bool shift_sums) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-  const bool sums = shift_sums && scene_.physics.shifting;
+  const bool sums = shift_sums && shift_all_;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     out[i] = Rate{};
@@ -266,11 +269,31 @@ void Solver::remove_escaped() {
 }
 
 void Solver::shift(Real dt) {
-  // The sums come from the corrector's rate pass (the predicted state).
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   const ShiftSum* sums = shift_sums_.data();
-  const bool tension_only = scene_.sph.shifting_scope == scene::ShiftingScope::tension;
-  if (!tension_only) {
+  const bool tension_only = !shift_all_;
+  if (tension_only) {
+    // The sums of the particles in tension, gathered from all their
+    // neighbours at the step's end (the cell list still holds every particle
+    // within 2h: none has moved past half the skin since it was built); no
+    // other particle's sums are formed.
+    const Real support = W_.support();
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (P_.kind[i] != Kind::fluid || P_.p[i] >= 0.) continue;
+      ShiftSum sum;
+      const PairSide& a = sides_[static_cast<std::size_t>(i)];
+      cells_.for_each_near(P_.x[i], P_.y[i], support, static_cast<std::int32_t>(i), P_.x, P_.y,
+                           [&](std::int32_t j, Real rx, Real ry, Real r2) {
+                             if (r2 == 0.) return;
+                             const Real r = std::sqrt(r2);
+                             shifting_.gather(a, sides_[static_cast<std::size_t>(j)], rx, ry, r2, W_.W(r),
+                                              W_.F(r, 1. / r), sum);
+                           });
+      shift_sums_[static_cast<std::size_t>(i)] = sum;
+    }
+  } else {
+    // The sums come from the corrector's rate pass (the predicted state).
     // near a free surface: a free-surface particle within the kernel's reach
     std::fill(near_surface_.begin(), near_surface_.end(), std::uint8_t{0});
     pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_,

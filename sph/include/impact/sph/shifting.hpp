@@ -24,6 +24,11 @@
 ///        With `surface_anticlumping` a free-surface particle moves by the
 ///        anti-clumping part of its neighbours closer than d0 alone.
 ///
+///        With particles in tension only, their sums are gathered at the
+///        step's end from each one's neighbours (`gather`), and no other
+///        particle's are formed; with every particle shifted they ride on the
+///        corrector's pair pass (`add`, both particles of a pair at once).
+///
 ///        The density follows the move to first order (Lind et al. 2012):
 ///        rho_a += dr_a . grad rho_a, grad rho_a = sum_b V_b (rho_b - rho_a)
 ///        grad_a W_ab, so that a physical density gradient (a compression
@@ -95,6 +100,27 @@ struct ParticleShifting {
     sb.rx += a.vol * drho * F * rx;  // (rho_a - rho_b) (-r_ab F)
     sb.ry += a.vol * drho * F * ry;
     sb.divr -= a.vol * r2 * F;
+  }
+
+  /// What b adds to a's sums alone, as `add` adds it into sa: the sums of a
+  /// particle gathered from each of its neighbours in turn (the tension-only
+  /// scope, where few particles are shifted).
+  void gather(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F,
+              ShiftSum& sa) const noexcept {
+    const Real w = W * inv_w_d0;
+    const Real w2 = w * w;
+    const Real f = (1. + R * w2 * w2) * F;
+    const Real drho = b.rho - a.rho;
+    sa.gx += b.vol * f * rx;
+    sa.gy += b.vol * f * ry;
+    sa.nx += b.vol * F * rx;
+    sa.ny += b.vol * F * ry;
+    sa.rx += b.vol * drho * F * rx;
+    sa.ry += b.vol * drho * F * ry;
+    sa.divr -= b.vol * r2 * F;
+    const Real c = R * std::max(w2 * w2 - 1., 0.) * F;
+    sa.cx += b.vol * c * rx;
+    sa.cy += b.vol * c * ry;
   }
 
   /// The sums as a part of another pair visitor (`RatesVisitor`): per-particle

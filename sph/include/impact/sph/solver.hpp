@@ -176,6 +176,7 @@ class Solver {
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
   std::vector<Real> r2min_;          // squared distance to the nearest listed neighbour (checks)
   std::vector<ShiftSum> shift_sums_;  // [physics] shifting
+  bool shift_all_ = false;  // [sph] shifting_scope = "all": the sums ride on the corrector's pass
   std::vector<std::uint8_t> near_surface_;  // shifting_scope all: near a free surface (NearSurface)
 };
 
