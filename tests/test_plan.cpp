@@ -141,6 +141,24 @@ TEST(Runner, KilledPastItsLimitWithItsChildren) {
   EXPECT_LT(x.wall_s, 20.);
 }
 
+TEST(Runner, AStalledRunIsHungAProgressingOneIsNot) {
+  const fs::path d = test::temp_dir("runner-stall");
+  // writes a line every 0.2 s for 2 s: progress, so a 1 s stall limit lets it finish
+  const plan::Exit ok = plan::run_local(
+      {{"sh", "-c", "for i in 1 2 3 4 5 6 7 8 9 10; do echo step $i >&2; sleep 0.2; done"}, d / "o", d / "e", false,
+       60., 1.});
+  EXPECT_EQ(ok.code, 0);
+  EXPECT_FALSE(ok.killed);
+  EXPECT_FALSE(ok.stalled);
+  EXPECT_GE(ok.wall_s, 1.9);
+  // one line, then silence: killed as stalled after about 1 s, long before its 60 s limit
+  const plan::Exit hung =
+      plan::run_local({{"sh", "-c", "echo start; sleep 30"}, d / "o2", d / "e2", false, 60., 1.});
+  EXPECT_TRUE(hung.killed);
+  EXPECT_TRUE(hung.stalled);
+  EXPECT_LT(hung.wall_s, 20.);
+}
+
 TEST(Runner, LauncherNames) {
   EXPECT_EQ(plan::launcher_kind("local"), plan::Launcher::Kind::local);
   EXPECT_EQ(plan::launcher_kind("slurm"), plan::Launcher::Kind::slurm);

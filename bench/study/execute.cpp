@@ -43,10 +43,12 @@ Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& 
     for (const auto& a : argv) cmd << a << " ";
     cmd << "\n";
   }
-  const double limit = 5. * r.est_s + 120.;
+  // Hung: no progress written for kStall, or (a backstop) far past the estimate.
+  constexpr double kStall = 300.;
+  const double limit = 20. * r.est_s + 600.;
   impact::plan::Exit x;
   try {
-    x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit},
+    x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit, kStall},
                           impact::plan::resources(spec(r), tools, how));
   } catch (const std::runtime_error& e) {  // the launcher refused the job: the run did not start
     Outcome o;
@@ -60,7 +62,8 @@ Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& 
   if (x.interrupted) return o;  // no outcome written: the run is made again next time
   if (x.killed) {
     o.state = "hung";
-    o.detail = "neither finished nor stopped on a check within " + str("{:.0f}", limit) + " s: killed";
+    o.detail = x.stalled ? "wrote no progress for " + str("{:.0f}", kStall) + " s: killed"
+                         : "neither finished nor stopped on a check within " + str("{:.0f}", limit) + " s: killed";
   } else if (rc == impact::kExitOk) {
     o.state = "ok";
     o.detail = r.solver == "sph" ? find_line(r.dir / "stdout.txt", "CT ") : find_line(r.dir / "case" / "COMPLETE", "CT");

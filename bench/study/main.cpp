@@ -15,8 +15,10 @@
 /// scene text and settings is kept. Each run is the solver's own command
 /// (`sph run`, foam_case/Allrun), so a run that fails is stopped by the
 /// solver's own checks; the study records which check fired and when. A run
-/// that neither finishes nor stops on a check is killed at 5 x its estimate
-/// + 2 min and recorded as "hung" (a bug of the solver, not a result).
+/// that neither finishes nor stops on a check is recorded as "hung" (a bug
+/// of the solver, not a result) when it writes no progress for 5 min (the
+/// SPH reports every 2 s, the OpenFOAM case every 10 s, however loaded the
+/// machine), or, as a backstop, past 20 x its estimate + 10 min.
 #include "study.hpp"
 
 using namespace impact::study;

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -105,15 +106,31 @@ Exit run_local(const Launch& l) {
     }
     return false;
   };
+  // The run's progress: the last time either output file grew.
+  const auto written = [&] {
+    struct stat so {}, se {};
+    const long long a = ::fstat(out, &so) == 0 ? static_cast<long long>(so.st_size) : 0;
+    const long long b = ::fstat(err, &se) == 0 ? static_cast<long long>(se.st_size) : 0;
+    return a + (one_file ? 0 : b);
+  };
+  long long last_size = written();
+  auto last_growth = t0;
   while (!done) {
     drain(100);
     if (::waitpid(pid, &status, WNOHANG) == pid) {
       done = true;
       break;
     }
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el > l.limit_s || g_interrupted) {
+    const auto now = std::chrono::steady_clock::now();
+    const double el = std::chrono::duration<double>(now - t0).count();
+    if (const long long sz = written(); sz != last_size) {
+      last_size = sz;
+      last_growth = now;
+    }
+    const bool stalled = std::chrono::duration<double>(now - last_growth).count() > l.stall_s;
+    if (el > l.limit_s || stalled || g_interrupted) {
       x.killed = !g_interrupted;
+      x.stalled = stalled && !g_interrupted;
       x.interrupted = g_interrupted;
       ::kill(-pid, SIGTERM);
       for (int k = 0; k < 50 && ::waitpid(pid, &status, WNOHANG) != pid; ++k)
@@ -182,7 +199,7 @@ Exit run_slurm(const Launch& l, const Launcher& how) {
   argv.insert(argv.end(), how.extra.begin(), how.extra.end());
   argv.push_back(script.string());
   const fs::path sub_out = dir / (stem + ".sbatch.out"), sub_err = dir / (stem + ".sbatch.err");
-  Launch submit{argv, sub_out, sub_err, false, l.limit_s};
+  Launch submit{argv, sub_out, sub_err, false, l.limit_s};  // no stall limit: the job may be queued
   Exit x = run_local(submit);
   if (x.killed || x.interrupted) {
     Launch cancel{{"scancel", "--name=" + name}, dir / (stem + ".scancel.out"), dir / (stem + ".scancel.err")};

@@ -18,12 +18,18 @@ struct Launch {
   std::filesystem::path err;  ///< standard error; the same path as `out`: both into one file
   bool echo_err = false;      ///< also copy standard error to this process's, as it comes
   double limit_s = std::numeric_limits<double>::infinity();  ///< wall-clock limit
+  /// Killed as hung when neither output file has grown for this long: a
+  /// solver that reports its progress (the SPH every 2 s, the OpenFOAM case
+  /// every 10 s) is judged by that, however slow a shared machine makes it.
+  /// Local runs only (a Slurm job may wait in its queue without output).
+  double stall_s = std::numeric_limits<double>::infinity();
 };
 
 /// \brief How it ended.
 struct Exit {
   int code = -1;             ///< the exit status; -1 when killed, interrupted or ended by a signal
-  bool killed = false;       ///< ran past limit_s
+  bool killed = false;       ///< ran past limit_s, or wrote nothing for stall_s
+  bool stalled = false;      ///< killed for writing nothing for stall_s
   bool interrupted = false;  ///< SIGINT or SIGTERM reached this process while it ran
   double wall_s = 0.;
 };
