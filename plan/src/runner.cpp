@@ -13,6 +13,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -64,6 +65,11 @@ Exit run_local(const Launch& l) {
   const int err = one_file ? out : open_out(l.err, false);
   int pipe_fd[2] = {-1, -1};
   if (l.echo_err && ::pipe2(pipe_fd, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  // The solvers' OpenMP threads spin 1000 rounds before they sleep where
+  // the user sets no wait policy (libgomp spins some 300,000): the paper
+  // scene to 5e-4 s took 7.1 s alone on 2 cores (7.0 spinning, 7.3 passive)
+  // and 13.5 s beside another job (18.0 spinning).
+  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) ::setenv("GOMP_SPINCOUNT", "1000", 0);
   std::fflush(nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();

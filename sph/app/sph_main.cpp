@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
     std::printf("particles  %zu fluid, %zu boundary, %ld removed for leaving the domain box\n", r.n_fluid,
                 r.n_boundary, r.removed);
     std::printf("steps      %ld to ST %.6g s\n", r.steps, r.end_time);
-    std::printf("CT         %.2f s (%.1f ns per particle-step, %.3g pair interactions/s)\n", r.ct_s,
+    std::printf("CT         %.2f s on %d thread%s (%.1f ns per particle-step, %.3g pair interactions/s)\n", r.ct_s,
+                r.threads, r.threads == 1 ? "" : "s",
                 1e9 * r.ct_s / (static_cast<double>(r.steps) * static_cast<double>(r.n_fluid + r.n_boundary)),
                 static_cast<double>(r.pairs) / r.ct_s);
     if (s.p_J() > 0.)

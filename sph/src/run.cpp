@@ -339,6 +339,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
                    " left marked incomplete)");
   }
   sum.steps = S.steps();
+  sum.threads = S.threads();
   sum.ct_s = elapsed();
   sum.end_time = S.time();
   sum.pairs = S.pair_count();

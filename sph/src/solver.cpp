@@ -4,12 +4,16 @@
 #include "impact/sph/solver.hpp"
 
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 
@@ -20,7 +24,31 @@
 namespace impact::sph {
 
 namespace {
-int threads_of(const scene::Scene& s) { return s.sph.threads > 0 ? s.sph.threads : omp_get_max_threads(); }
+/// The cores this process may run on that nothing else is running on now:
+/// its CPU affinity less the other runnable tasks (/proc/loadavg's first
+/// count, this thread taken off; the least of five looks 20 ms apart, so a
+/// task that only blinks awake does not count), at least 1. A run beside
+/// another job on a 2-core machine then takes 1 thread instead of 2 that
+/// wait on each other (measured: 12.7 s against 13.5-18.0 s).
+int free_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cores = ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : omp_get_num_procs();
+  int others = cores;
+  for (int k = 0; k < 5; ++k) {
+    std::ifstream f("/proc/loadavg");
+    double l1, l5, l15;
+    int running = 0;
+    char slash;
+    if (!(f >> l1 >> l5 >> l15 >> running >> slash)) return cores;  // no /proc: every core
+    others = std::min(others, std::max(running - 1, 0));
+    if (others == 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return std::max(1, cores - others);
+}
+
+int threads_of(const scene::Scene& s) { return s.sph.threads > 0 ? s.sph.threads : free_cores(); }
 
 // The [physics] terms a pass includes, one bit each.
 enum TermBit : int {

@@ -30,6 +30,7 @@ struct RunSummary {
   double end_time = 0.;
   std::size_t n_fluid = 0, n_boundary = 0;
   std::uint64_t pairs = 0;
+  int threads = 1;          ///< OpenMP threads the run took ([sph] threads, or the cores free at its start)
   long removed = 0;         ///< fluid particles removed for leaving the domain box
   FieldPeak peak;           ///< largest field peak over the run
   double peak_time = 0.;
