@@ -77,29 +77,10 @@ struct ParticleShifting {
   /// W, F the kernel and (dW/dr)/r at the pair's distance.
   void add(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F, ShiftSum& sa,
            ShiftSum& sb) const noexcept {
-    const Real w = W * inv_w_d0;
-    const Real w2 = w * w;
-    const Real f = (1. + R * w2 * w2) * F;
+    const Weights k = weights(W, F);
     const Real drho = b.rho - a.rho;
-    sa.gx += b.vol * f * rx;  // grad_a W_ab = r_ab F
-    sa.gy += b.vol * f * ry;
-    sa.nx += b.vol * F * rx;
-    sa.ny += b.vol * F * ry;
-    sa.rx += b.vol * drho * F * rx;
-    sa.ry += b.vol * drho * F * ry;
-    sa.divr -= b.vol * r2 * F;
-    const Real c = R * std::max(w2 * w2 - 1., 0.) * F;  // 0 from d0 on
-    sa.cx += b.vol * c * rx;
-    sa.cy += b.vol * c * ry;
-    sb.cx -= a.vol * c * rx;
-    sb.cy -= a.vol * c * ry;
-    sb.gx -= a.vol * f * rx;  // grad_b W_ba = -r_ab F
-    sb.gy -= a.vol * f * ry;
-    sb.nx -= a.vol * F * rx;
-    sb.ny -= a.vol * F * ry;
-    sb.rx += a.vol * drho * F * rx;  // (rho_a - rho_b) (-r_ab F)
-    sb.ry += a.vol * drho * F * ry;
-    sb.divr -= a.vol * r2 * F;
+    accumulate(sa, b.vol, k, F, drho, rx, ry, r2);
+    accumulate(sb, a.vol, k, F, -drho, -rx, -ry, r2);  // grad_b W_ba = -r_ab F
   }
 
   /// What b adds to a's sums alone, as `add` adds it into sa: the sums of a
@@ -107,20 +88,7 @@ struct ParticleShifting {
   /// scope, where few particles are shifted).
   void gather(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F,
               ShiftSum& sa) const noexcept {
-    const Real w = W * inv_w_d0;
-    const Real w2 = w * w;
-    const Real f = (1. + R * w2 * w2) * F;
-    const Real drho = b.rho - a.rho;
-    sa.gx += b.vol * f * rx;
-    sa.gy += b.vol * f * ry;
-    sa.nx += b.vol * F * rx;
-    sa.ny += b.vol * F * ry;
-    sa.rx += b.vol * drho * F * rx;
-    sa.ry += b.vol * drho * F * ry;
-    sa.divr -= b.vol * r2 * F;
-    const Real c = R * std::max(w2 * w2 - 1., 0.) * F;
-    sa.cx += b.vol * c * rx;
-    sa.cy += b.vol * c * ry;
+    accumulate(sa, b.vol, weights(W, F), F, b.rho - a.rho, rx, ry, r2);
   }
 
   /// The sums as a part of another pair visitor (`RatesVisitor`): per-particle
@@ -174,6 +142,32 @@ struct ParticleShifting {
     const PairSide* sides_;
     const Kernel& W_;
   };
+
+  /// The pair's anti-clumping weights: f = (1 + R w^4) F and, from the
+  /// neighbours closer than d0 only, c = R max(w^4 - 1, 0) F (w = W / W(d0)).
+  struct Weights {
+    Real f, c;
+  };
+  [[nodiscard]] Weights weights(Real W, Real F) const noexcept {
+    const Real w = W * inv_w_d0;
+    const Real w2 = w * w;
+    return {(1. + R * w2 * w2) * F, R * std::max(w2 * w2 - 1., 0.) * F};
+  }
+  /// One neighbour's part of a particle's sums: its volume, the weights, the
+  /// density difference (neighbour's minus the particle's) and r from the
+  /// neighbour to the particle.
+  static void accumulate(ShiftSum& s, Real vol, const Weights& k, Real F, Real drho, Real rx, Real ry,
+                         Real r2) noexcept {
+    s.gx += vol * k.f * rx;  // grad W = r F
+    s.gy += vol * k.f * ry;
+    s.nx += vol * F * rx;
+    s.ny += vol * F * ry;
+    s.rx += vol * drho * F * rx;
+    s.ry += vol * drho * F * ry;
+    s.divr -= vol * r2 * F;
+    s.cx += vol * k.c * rx;
+    s.cy += vol * k.c * ry;
+  }
 
   /// Whether a particle is near a free surface by its div r alone.
   [[nodiscard]] bool near_by_divr(const ShiftSum& s) const noexcept { return s.divr < near_surface_divr; }
