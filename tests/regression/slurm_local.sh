@@ -8,9 +8,19 @@ set -u
 if [[ ${1:-} == --stop ]]; then
     d=$2
     [[ -f $d/slurm.conf ]] && SLURM_CONF=$d/slurm.conf scontrol shutdown > /dev/null 2>&1
+    pids=()
     for p in "$d"/slurmd.pid "$d"/slurmctld.pid "$d"/munge/pid; do
-        [[ -f $p ]] && kill "$(cat "$p")" 2> /dev/null
+        [[ -f $p ]] && pids+=("$(cat "$p")")
     done
+    ((${#pids[@]})) && kill "${pids[@]}" 2> /dev/null
+    # wait for them to exit (slurmctld writes its state as it goes), then force
+    for _ in $(seq 50); do
+        alive=0
+        for pid in "${pids[@]}"; do kill -0 "$pid" 2> /dev/null && alive=1; done
+        ((alive)) || break
+        sleep 0.2
+    done
+    ((${#pids[@]})) && kill -9 "${pids[@]}" 2> /dev/null
     exit 0
 fi
 d=$1

@@ -8,7 +8,12 @@ set -eu
 root=$1 build=$2 local=$3
 tmp=$(mktemp -d)
 here=$(dirname "${BASH_SOURCE[0]}")
-cleanup() { bash "$here/slurm_local.sh" --stop "$tmp/slurm"; rm -rf "$tmp"; }
+cleanup() {  # keeps the test's own exit status
+    local rc=$?
+    bash "$here/slurm_local.sh" --stop "$tmp/slurm"
+    rm -rf "$tmp" 2> /dev/null || { sleep 1; rm -rf "$tmp" || true; }
+    exit $rc
+}
 trap cleanup EXIT
 conf=$(bash "$here/slurm_local.sh" "$tmp/slurm") || exit $?
 export SLURM_CONF=$conf
