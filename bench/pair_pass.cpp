@@ -91,7 +91,6 @@ double peak_flops(int threads, long iters = 20'000'000, int reps = 3) {
 struct TermSet {
   const char* name;
   const char* scene;
-  std::vector<std::string> overrides;
   double flops;  ///< per pair, counted in the terms' source (see the file's comment)
 };
 
@@ -123,16 +122,15 @@ int main(int argc, char** argv) {
   // and nine sums for both particles).
   constexpr double kBase = 5 + 2 + 5 + 22, kCubicF = 13, kWendlandF = 10, kShiftSums = 78;
   const std::vector<TermSet> sets = {
-      {"paper (impact-c1400)", "/scenes/impact-c1400.toml", {}, kBase + kCubicF + 6 + 10 + 2 + 7 + 11},
-      {"long-time (long-fr2.86)", "/scenes/long-fr2.86.toml", {}, kBase + kWendlandF + 6 + 17 + 2 + 7 + 11},
-      {"dam break (dambreak-lobovsky)", "/scenes/dambreak-lobovsky.toml", {}, kBase + kWendlandF + 6 + 17 + 2 + 7 + 11},
+      {"paper (impact-c1400)", "/scenes/impact-c1400.toml", kBase + kCubicF + 6 + 10 + 2 + 7 + 11},
+      {"long-time (long-fr2.86)", "/scenes/long-fr2.86.toml", kBase + kWendlandF + 6 + 17 + 2 + 7 + 11},
+      {"dam break (dambreak-lobovsky)", "/scenes/dambreak-lobovsky.toml", kBase + kWendlandF + 6 + 17 + 2 + 7 + 11},
   };
   std::printf("%-30s %9s %9s %7s %12s %9s %11s %9s %9s %7s\n", "term set", "particles", "pairs", "pass", "ns/pair",
               "Mpair/s/c", "B/pair", "mem ns", "flop ns", "x bound");
   for (const auto& t : sets) {
-    auto o = t.overrides;
-    o.push_back("sph.threads=" + std::to_string(threads));
-    const auto s = impact::scene::load(std::string(IMPACT_SOURCE_DIR) + t.scene, o, "bench");
+    const auto s = impact::scene::load(std::string(IMPACT_SOURCE_DIR) + t.scene,
+                                       {"sph.threads=" + std::to_string(threads)}, "bench");
     impact::sph::Solver S(s, impact::sph::build_impact(s));
     for (int k = 0; k < 3; ++k) S.step(s.run.end_time);  // past the first reorder
     const double n = static_cast<double>(S.particles().size());

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <sched.h>
 
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "impact/h5/h5.hpp"
@@ -245,6 +247,30 @@ std::string fmt_time(double s) {
   return s < 120. ? fmt::format("{:.1f} s", s) : fmt::format("{:.1f} min", s / 60.);
 }
 
+/// The cores this process may run on that nothing else is running on now:
+/// its CPU affinity less the other runnable tasks (/proc/loadavg's first
+/// count, this thread taken off; the least of five looks 20 ms apart, so a
+/// task that only blinks awake does not count), at least 1. A run beside
+/// another job on a 2-core machine then takes 1 thread instead of 2 that
+/// wait on each other (measured: 12.7 s against 13.5-18.0 s).
+int free_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cores = ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : omp_get_num_procs();
+  int others = cores;
+  for (int k = 0; k < 5; ++k) {
+    std::ifstream f("/proc/loadavg");
+    double l1, l5, l15;
+    int running = 0;
+    char slash;
+    if (!(f >> l1 >> l5 >> l15 >> running >> slash)) return cores;  // no /proc: every core
+    others = std::min(others, std::max(running - 1, 0));
+    if (others == 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return std::max(1, cores - others);
+}
+
 }  // namespace
 
 RunSummary run(const scene::Scene& s, const RunOptions& opt) {
@@ -253,7 +279,9 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   // Particle arrays, the pair list (about 15 entries each), cell list,
   // integrator and rates: about 450 bytes per particle.
   scene::require_memory(s, "SPH particles", static_cast<double>(s.sph_particle_count()), 450.);
-  Solver S(s, build_impact(s));
+  SolverOptions so;
+  if (s.sph.threads == 0) so.threads = free_cores();
+  Solver S(s, build_impact(s), so);
   // The observables' loops run on the solver's threads too: a team of the
   // runtime's default size would keep an idle thread spinning between
   // samples (with [sph] threads = 1 it took 3.5 x the run's CPU time).

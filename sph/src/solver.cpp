@@ -4,16 +4,12 @@
 #include "impact/sph/solver.hpp"
 
 #include <omp.h>
-#include <sched.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <utility>
 
@@ -24,31 +20,9 @@
 namespace impact::sph {
 
 namespace {
-/// The cores this process may run on that nothing else is running on now:
-/// its CPU affinity less the other runnable tasks (/proc/loadavg's first
-/// count, this thread taken off; the least of five looks 20 ms apart, so a
-/// task that only blinks awake does not count), at least 1. A run beside
-/// another job on a 2-core machine then takes 1 thread instead of 2 that
-/// wait on each other (measured: 12.7 s against 13.5-18.0 s).
-int free_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  const int cores = ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : omp_get_num_procs();
-  int others = cores;
-  for (int k = 0; k < 5; ++k) {
-    std::ifstream f("/proc/loadavg");
-    double l1, l5, l15;
-    int running = 0;
-    char slash;
-    if (!(f >> l1 >> l5 >> l15 >> running >> slash)) return cores;  // no /proc: every core
-    others = std::min(others, std::max(running - 1, 0));
-    if (others == 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return std::max(1, cores - others);
+int threads_of(const scene::Scene& s, const SolverOptions& o) {
+  return s.sph.threads > 0 ? s.sph.threads : o.threads > 0 ? o.threads : omp_get_max_threads();
 }
-
-int threads_of(const scene::Scene& s) { return s.sph.threads > 0 ? s.sph.threads : free_cores(); }
 
 // The [physics] terms a pass includes, one bit each.
 enum TermBit : int {
@@ -73,7 +47,7 @@ auto term_if(const T& term) {
 Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
     : scene_((scene::validate(s), s)),  // a scene built or changed in code is checked as a file's is
       opt_(opt),
-      threads_(threads_of(s)),
+      threads_(threads_of(s, opt)),
       g_(s.physics.gravity ? s.fluid.g : 0.),
       boundary_evolves_(s.sph.boundary == scene::Boundary::paper),
       P_(std::move(particles)),
@@ -300,6 +274,10 @@ void Solver::shift(Real dt) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   const ShiftSum* sums = shift_sums_.data();
   const bool tension_only = !shift_all_;
+  // By default only particles in tension: the tensile instability lives
+  // there, and the compression of the impact front is left as the scheme
+  // makes it; [sph] shifting_scope = "all" moves every fluid particle.
+  const auto shifted = [&](std::ptrdiff_t i) { return P_.kind[i] == Kind::fluid && !(tension_only && P_.p[i] >= 0.); };
   if (tension_only) {
     // The sums of the particles in tension, gathered from all their
     // neighbours at the step's end (the cell list still holds every particle
@@ -308,7 +286,7 @@ void Solver::shift(Real dt) {
     const Real support = W_.support();
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (P_.kind[i] != Kind::fluid || P_.p[i] >= 0.) continue;
+      if (!shifted(i)) continue;
       ShiftSum sum;
       const PairSide& a = sides_[static_cast<std::size_t>(i)];
       cells_.for_each_near(P_.x[i], P_.y[i], support, static_cast<std::int32_t>(i), P_.x, P_.y,
@@ -329,10 +307,7 @@ void Solver::shift(Real dt) {
   }
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    // By default only particles in tension: the tensile instability lives
-    // there, and the compression of the impact front is left as the scheme
-    // makes it; [sph] shifting_scope = "all" moves every fluid particle.
-    if (P_.kind[i] != Kind::fluid || (tension_only && P_.p[i] >= 0.)) continue;
+    if (!shifted(i)) continue;
     Real dx, dy;
     const bool near = tension_only ? shifting_.near_by_divr(sums[i]) : near_surface_[static_cast<std::size_t>(i)] != 0;
     shifting_.shift(sums[i], near, dt, dx, dy);

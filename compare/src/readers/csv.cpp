@@ -21,11 +21,16 @@ std::size_t Csv::col(const std::string& name) const {
 }
 
 double Csv::number(const std::vector<std::string>& row, const std::string& name) const {
-  const std::string& s = row[col(name)];
+  return number_at(row, col(name));
+}
+
+double Csv::number_at(const std::vector<std::string>& row, std::size_t k) const {
+  const std::string& s = row[k];
   if (s.empty()) return std::nan("");
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') throw ReadError(source + ": '" + s + "' in column " + name + " is not a number");
+  if (end == s.c_str() || *end != '\0')
+    throw ReadError(source + ": '" + s + "' in column " + columns[k] + " is not a number");
   return v;
 }
 

@@ -147,17 +147,16 @@ inline constexpr Series<Record, 12> run_series{"",
 // --- writing and reading -------------------------------------------------
 
 namespace detail {
-inline std::string num(double v) { return csv_field(v); }
 inline void put(std::string& o, const std::string& v, bool quoted) { o += quoted ? "\"" + v + "\"" : v; }
-inline void put(std::string& o, double v, bool) { o += num(v); }
-inline void put(std::string& o, const std::optional<double>& v, bool) { o += v ? num(*v) : std::string(); }
+inline void put(std::string& o, double v, bool) { o += csv_field(v); }
+inline void put(std::string& o, const std::optional<double>& v, bool) { o += v ? csv_field(*v) : std::string(); }
 inline void put(std::string& o, long v, bool) { o += std::to_string(v); }
 
 [[noreturn]] void bad_field(const Csv& c, std::size_t row, std::size_t k, const char* what);
 inline void get(const Csv& c, std::size_t i, std::size_t k, std::string& v) { v = c.rows[i][k]; }
-inline void get(const Csv& c, std::size_t i, std::size_t k, double& v) { v = c.number(c.rows[i], c.columns[k]); }
+inline void get(const Csv& c, std::size_t i, std::size_t k, double& v) { v = c.number_at(c.rows[i], k); }
 inline void get(const Csv& c, std::size_t i, std::size_t k, std::optional<double>& v) {
-  const double x = c.number(c.rows[i], c.columns[k]);
+  const double x = c.number_at(c.rows[i], k);
   v = std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
 }
 inline void get(const Csv& c, std::size_t i, std::size_t k, long& v) {
@@ -232,7 +231,7 @@ std::string csv(const Series<S, N>& t, const S& s) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
       if (k) o += ',';
-      o += detail::num((*cols[k])[i]);
+      o += csv_field((*cols[k])[i]);
     }
     o += "\n";
   }
@@ -259,7 +258,7 @@ void read(const Series<S, N>& t, const std::filesystem::path& file, S& s) {
   for (std::size_t j = 0; j < members.size(); ++j) {
     auto& v = s.*(members[j]);
     v.clear();
-    for (const auto& row : c.rows) v.push_back(c.number(row, c.columns[j]));
+    for (const auto& row : c.rows) v.push_back(c.number_at(row, j));
   }
 }
 

@@ -19,6 +19,8 @@ struct Csv {
   /// The number in a row's column (NaN for an empty field); throws ReadError
   /// naming the file for a field that is not a number.
   [[nodiscard]] double number(const std::vector<std::string>& row, const std::string& name) const;
+  /// The same for the row's k-th field.
+  [[nodiscard]] double number_at(const std::vector<std::string>& row, std::size_t k) const;
   std::string source;
 };
 

@@ -146,7 +146,7 @@ struct Sph {
   /// unlimited: a diffusion of the pressure jump of each pair (its hydrostatic
   /// part removed with diffusion_hydrostatic).
   bool riemann_continuity = false;
-  int threads = 0;          ///< OpenMP threads, 0 = the cores free when the run starts (at least 1)
+  int threads = 0;          ///< OpenMP threads; 0: `sph run` takes the cores free when it starts (at least 1)
 };
 
 /// [run]: how long and what to keep.

@@ -40,6 +40,9 @@ struct SolverOptions {
   /// least every this many steps.
   int reorder_every = 0;
   Real skin_over_h = 0.2;  ///< pair-list skin [h]: 0.2 h is about 60 steps at 10 m/s, c0 = 1400
+  /// OpenMP threads where the scene's [sph] threads is 0; 0 here too: the
+  /// runtime's default (`run` passes the cores free when the run starts).
+  int threads = 0;
 };
 
 /// \brief The power of one physics term on the fluid (Solver::term_power).
