@@ -9,6 +9,8 @@ add_library(impact_compare
   src/solvers.cpp)
 add_library(impact::compare ALIAS impact_compare)
 target_include_directories(impact_compare PUBLIC include)
+# The figures' static gnuplot scripts, read from the source tree.
+target_compile_definitions(impact_compare PRIVATE IMPACT_GNUPLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gnuplot")
 target_compile_features(impact_compare PUBLIC cxx_std_20)
 target_link_libraries(impact_compare PUBLIC impact::scene
   PRIVATE impact::h5 impact::foam_schema tomlplusplus::tomlplusplus impact::warnings)

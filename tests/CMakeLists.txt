@@ -45,6 +45,10 @@ target_link_libraries(test_compare_tables PRIVATE impact::compare impact::scene 
 target_compile_definitions(test_compare_tables PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_compare_tables PROPERTIES LABELS unit)
 
+add_executable(test_figures test_figures.cpp)
+target_link_libraries(test_figures PRIVATE impact::compare GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_figures PROPERTIES LABELS unit)
+
 add_executable(test_experiment test_experiment.cpp)
 target_link_libraries(test_experiment PRIVATE impact::compare impact::scene GTest::gtest_main impact::warnings)
 target_compile_definitions(test_experiment PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

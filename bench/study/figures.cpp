@@ -6,51 +6,47 @@ namespace impact::study {
 
 // ------------------------------------------------------------------ figures
 
+namespace {
+/// The study's static gnuplot scripts (bench/study/gnuplot/).
+fs::path script(const char* file) { return fs::path(IMPACT_SOURCE_DIR) / "bench" / "study" / "gnuplot" / file; }
+}  // namespace
+
 void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out) {
   const fs::path data = out / "data";
   fs::create_directories(data);
-  std::vector<std::string> panels;
+  std::vector<std::string> panels, solvers;  // each panel's solvers, e.g. "sph foam"
   for (const auto& name : kMetrics) {
-    bool any = false;
+    std::string any;
     for (const char* solver : {"sph", "foam"}) {
       const auto v = points(p, M, solver, name);
       if (v.empty()) continue;
-      any = true;
+      any += (any.empty() ? "" : " ") + std::string(solver);
       std::ostringstream a, f;
       for (const auto& x : v) a << x.ct << " " << std::max(x.err, 1e-5) << "\n";
       for (const auto& x : front(v)) f << x.ct << " " << std::max(x.err, 1e-5) << "\n";
       impact::compare::write_file(data / ("pareto_" + name + "_" + solver + ".dat"), a.str());
       impact::compare::write_file(data / ("front_" + name + "_" + solver + ".dat"), f.str());
     }
-    if (any) panels.push_back(name);
-  }
-  std::ostringstream g;
-  const int cols = 3, rows = std::max<int>(1, (static_cast<int>(panels.size()) + cols - 1) / cols);
-  g << "set terminal pngcairo size " << 480 * cols << "," << 400 * rows << " font ',10'\nset output 'pareto.png'\n"
-    << "set multiplot layout " << rows << "," << cols << " title 'Error against computing time (2 cores); lines: the non-dominated settings'\n"
-    << "set logscale xy\nset xlabel 'CT [s]'\nset ylabel '|error|'\nset grid\nset key top right\n"
-    << "set format y '%g'\nset termoption noenhanced\n";
-  for (const auto& name : panels) {
-    g << "set title '" << name << "'\nplot ";
-    bool first = true;
-    for (const char* solver : {"sph", "foam"}) {
-      if (!fs::exists(data / ("pareto_" + name + "_" + solver + ".dat"))) continue;
-      const char* c = impact::compare::solver_colour(solver);
-      g << (first ? "" : ", ") << "'data/pareto_" << name << "_" << solver << ".dat' w p pt 7 ps 1 lc rgb '" << c
-        << "' t '" << (std::string(solver) == "sph" ? "SPH" : "OpenFOAM") << "', 'data/front_" << name << "_" << solver
-        << ".dat' w l lw 2 lc rgb '" << c << "' notitle";
-      first = false;
+    if (!any.empty()) {
+      panels.push_back(name);
+      solvers.push_back(any);
     }
-    g << "\n";
   }
-  g << "unset multiplot\n";
-  impact::compare::write_file(out / "pareto.gp", g.str());
-  if (!panels.empty()) impact::compare::run_gnuplot(out / "pareto.gp");
+  const int cols = 3, rows = std::max<int>(1, (static_cast<int>(panels.size()) + cols - 1) / cols);
+  if (!panels.empty())
+    impact::compare::plot(script("pareto.gp"), out, "pareto",
+                          impact::compare::PlotArgs()
+                              .num("rows", rows)
+                              .num("cols", cols)
+                              .texts("panel", panels)
+                              .texts("panel_solvers", solvers)
+                              .text("colour_sph", impact::compare::solver_colour("sph"))
+                              .text("colour_foam", impact::compare::solver_colour("foam")));
 
   // The stability map: one row per group, one column per value, coloured by outcome.
-  std::ostringstream d, s;
+  std::ostringstream d;
   int row = 0, columns = 1;
-  std::string ytics;
+  std::vector<std::string> names;
   for (const auto& G : p.groups) {
     if (G.kind != "stability" || G.runs.empty()) continue;
     int col = 0;
@@ -61,24 +57,13 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
       ++col;
     }
     columns = std::max(columns, col);
-    ytics += (ytics.empty() ? "" : ", ") + std::string("'") + G.name + "' " + std::to_string(row);
+    names.push_back(G.name);
     ++row;
   }
   impact::compare::write_file(data / "stability.dat", d.str());
-  s << "set terminal pngcairo size 1200," << 120 + 70 * row << " font ',10'\nset output 'stability.png'\n"
-    << "set title 'Stability map: each run of a sweep, in the order run'\n"
-    << "set ytics (" << ytics << ")\nset yrange [-0.7:" << row - 0.3 << "]\nset xrange [-0.7:" << columns - 0.3 << "]\nunset xtics\n"
-    << "set palette defined (0 '#2ca02c', 1 '#d62728', 2 '#ff7f0e', 3 '#9467bd', 4 '#bbbbbb')\nset cbrange [0:4]\n"
-    << "unset colorbox\nset key outside bottom horizontal\nset lmargin 22\nset termoption noenhanced\n"
-    << "plot 'data/stability.dat' u 1:2:3 w p pt 5 ps 5 lc palette notitle, '' u 1:2:4 w labels offset 0,-1.6 "
-       "font ',8' notitle";
-  const char* legend[] = {"ran to its end", "stopped by a check", "refused by the scene", "hung (a bug)",
-                          "not run (budget, or the sweep failed before)"};
-  for (int c = 0; c < 5; ++c)
-    s << ", NaN w p pt 5 ps 2 lc palette cb " << c << " t '" << legend[c] << "'";
-  s << "\n";
-  impact::compare::write_file(out / "stability.gp", s.str());
-  if (row > 0) impact::compare::run_gnuplot(out / "stability.gp");
+  if (row > 0)
+    impact::compare::plot(script("stability.gp"), out, "stability",
+                          impact::compare::PlotArgs().num("columns", columns).texts("group", names));
 }
 
 // ------------------------------------------------------------------ study.md
