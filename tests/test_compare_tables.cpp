@@ -13,6 +13,7 @@
 #include "impact/compare/check.hpp"
 #include "impact/compare/columns.hpp"
 #include "impact/compare/results.hpp"
+#include "impact/compare/solvers.hpp"
 #include "impact/compare/reference.hpp"
 #include "impact/compare/summary.hpp"
 #include "impact/compare/tables.hpp"
@@ -293,4 +294,21 @@ TEST(Summary, CollectsEveryScenesRowsAndListsTheMissedTargets) {
   EXPECT_NE(report.find("1 of 2 comparisons meet the targets"), std::string::npos) << report;
   EXPECT_NE(report.find("foam c0 = 1400, ST = 0.0005 s"), std::string::npos);
   fs::remove_all(dir);
+}
+
+TEST(Markdown, ATableShowsItsHeadedColumnsInTheCsvOrderEachInItsFormat) {
+  // The short-term table through its columns: c0 is a CSV column only, a
+  // missing value is "-", the change in % (the dam-break table's Markdown
+  // is checked with its CSV in test_experiment).
+  compare::ShortTermRow q;
+  q.solver = "foam";
+  q.c0 = 1400.;
+  q.st = 0.009;
+  q.peak_pa = 6292.6;
+  q.repro_rel = 0.25087;
+  q.status = "not reproducible";
+  const std::string sm = compare::columns::markdown(compare::columns::short_term, {q});
+  EXPECT_EQ(sm, "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | mean 6-10 ms [Pa] | v0 x 1.01 change | CT [s] | "
+                "status |\n|---|---|---|---|---|---|---|---|---|\n| " +
+                    compare::long_name("foam") + " | 0.009 | 6293 | - | - | - | 25.1 % | - | not reproducible |\n");
 }

@@ -358,7 +358,7 @@ TEST(Experiment, DamBreakCsvReadsBackAsWritten) {
     EXPECT_EQ(back[i].status, rows[i].status);
   }
   EXPECT_NEAR(*back[0].rel_err, *rows[0].rel_err, 1e-9);  // 10 significant digits
-  const std::string md = compare::dam_break_markdown(back);
+  const std::string md = compare::columns::markdown(compare::columns::dam_break, back);
   EXPECT_NE(md.find("| SPH | front_T | 2 | 1.8 | 1.73 | +4.0 % | ok |"), std::string::npos) << md;
   EXPECT_NE(md.find("| OpenFOAM | peak_p | 0.015 | - | 1.87 | - | not run |"), std::string::npos) << md;
   fs::remove_all(d);

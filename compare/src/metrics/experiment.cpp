@@ -328,17 +328,4 @@ std::vector<DamBreakRow> dam_break_rows(const scene::Scene& s, const ExperimentD
   return out;
 }
 
-std::string dam_break_markdown(const std::vector<DamBreakRow>& rows) {
-  std::ostringstream o;
-  auto v = [](const std::optional<double>& x) { return x ? g4(*x) : std::string("-"); };
-  o << "| solver | metric | Z, tau or y [m] | measured | experiment | rel. error | status |\n"
-       "|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows) {
-    const std::string rel = r.rel_err ? fmt::format("{:+.1f} %", 100. * *r.rel_err) : "-";
-    o << "| " << short_name(r.solver) << " | " << r.metric << " | " << g4(r.z_or_x) << " | " << v(r.measured) << " | "
-      << v(r.experiment) << " | " << rel << " | " << r.status << " |\n";
-  }
-  return o.str();
-}
-
 }  // namespace impact::compare

@@ -1,6 +1,7 @@
 /// \file markdown.cpp
 /// \brief tables.md: every table of a scene in Markdown, with the scene,
 ///        resolution and solver settings it came from.
+#include "impact/compare/columns.hpp"
 #include "impact/compare/solvers.hpp"
 #include "impact/compare/tables.hpp"
 #include "impact/scene/format.hpp"
@@ -115,14 +116,8 @@ std::string markdown(const Inputs& in, const Tables& T) {
   }
 
   o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
-       "| solver | ST [s] | gauge [Pa] | absolute [Pa] | y [m] | mean 6-10 ms [Pa] | v0 x 1.01 change | CT [s] | status |\n"
-       "|---|---|---|---|---|---|---|---|---|\n";
-  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? str("{:.4g}", *v) : "-"; };
-  for (const auto& r : T.short_term)
-    o << "| " << long_name(r.solver) << " | " << num(r.st) << " | " << g4(r.peak_pa) << " | " << g4(r.peak_abs_pa)
-      << " | " << g4(r.y_m) << " | " << g4(r.mean_pa) << " | "
-      << (r.repro_rel ? str("{:.1f} %", 100. * *r.repro_rel) : "-") << " | " << g4(r.ct_s) << " | " << r.status
-      << " |\n";
+    << columns::markdown(columns::short_term, T.short_term);
+  auto g4 = [](const std::optional<double>& v) { return columns::cell::g4(v); };
   o << "\nAbsolute = gauge + [fluid] p_atm = " << num(s.fluid.p_atm) << " Pa. "
     << (s.physics.pressure_floor ? "Cavitation floor on: no water pressure below p_vapour - p_atm = " +
                                        num(s.fluid.p_vapour - s.fluid.p_atm) + " Pa gauge.\n\n"
@@ -173,7 +168,7 @@ std::string experiment_markdown(const Inputs& in, const Tables& T) {
     o << "No experiment data was read (compare report --data DIR).\n";
     return o.str();
   }
-  o << dam_break_markdown(T.dam_break) << "\n";
+  o << columns::markdown(columns::dam_break, T.dam_break) << "\n";
   if (s.experiment.name == scene::ExperimentName::martin_moyce)
     o << "Martin & Moyce (1952), the column n^2 = 2 (a wide, H = 2a high). front_T: T = t sqrt(g H) / a (t sqrt(2 g / "
          "a) for H = 2a) when the depth at the gauge x = Z a first exceeds "

@@ -12,6 +12,7 @@
 
 #include "impact/compare/check.hpp"
 #include "impact/compare/columns.hpp"
+#include "impact/compare/columns.hpp"
 #include "impact/compare/results.hpp"
 #include "impact/compare/experiment.hpp"
 #include "impact/compare/record.hpp"
@@ -226,7 +227,7 @@ void write_summary_results(const std::vector<Results>& folders, const fs::path& 
           "the experiment sets none); how each is measured is in the scene's tables.md.\n\n";
     for (const auto& s : scenes) {
       if (!s.dam_break) continue;
-      md << "### " << s.name << "\n\n" << dam_break_markdown(*s.dam_break) << "\n";
+      md << "### " << s.name << "\n\n" << columns::markdown(columns::dam_break, *s.dam_break) << "\n";
       for (const char* fig : {"front.png", "residual_height.png", "sensors.png"})
         if (fs::exists(s.dir / "figures" / fig))
           md << "![" << s.name << " " << fig << "](" << rel_path(s.dir / "figures" / fig, out) << ")\n\n";

@@ -3,7 +3,8 @@
 ///        named once: each table is a list of (column, member of its row
 ///        type) that `compare report` writes and `check`, `summary` and the
 ///        tests read into the same rows. A file whose header is not its
-///        table's columns is refused.
+///        table's columns is refused. A column with a Markdown heading is
+///        also a column of the table's Markdown form (tables.md).
 #pragma once
 
 #include <array>
@@ -15,18 +16,29 @@
 #include <vector>
 
 #include "impact/compare/csv.hpp"
+#include "impact/compare/solvers.hpp"
 #include "impact/compare/tables.hpp"
 #include "impact/scene/format.hpp"
 
 namespace impact::compare::columns {
 
-/// One column of a table of rows: its name, the member it holds and whether
-/// the field is written in quotes (free text that may hold commas).
+/// One column of a table of rows: its name, the member it holds, whether
+/// the field is written in quotes (free text that may hold commas), and
+/// where the column is in the Markdown table too, its heading and cell.
 template <class Row, class T>
 struct Field {
   const char* name;
   T Row::*member;
   bool quoted = false;
+  const char* heading = nullptr;            ///< none: a CSV column only
+  std::string (*cell)(const T&) = nullptr;  ///< the Markdown cell of a value
+  /// The same column, shown in the Markdown table under `h`.
+  constexpr Field md(const char* h, std::string (*c)(const T&)) const {
+    Field f = *this;
+    f.heading = h;
+    f.cell = c;
+    return f;
+  }
 };
 template <class Row, class T>
 constexpr Field<Row, T> field(const char* name, T Row::*member) {
@@ -64,6 +76,26 @@ struct Series {
   std::array<Column<S>, N> columns;
 };
 
+/// The Markdown cells of the tables' columns.
+namespace cell {
+inline std::string solver(const std::string& id) { return long_name(id); }
+inline std::string solver_short(const std::string& id) { return short_name(id); }
+inline std::string words(const std::string& s) { return s; }
+inline std::string number(const double& v) { return csv_field(v); }
+/// Four significant digits; "-" for no value.
+inline std::string g4(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? fmt::format("{:.4g}", *v) : std::string("-");
+}
+inline std::string g4d(const double& v) { return g4(v); }
+/// A relative change in % with one decimal, signed or not.
+inline std::string change(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? fmt::format("{:.1f} %", 100. * *v) : std::string("-");
+}
+inline std::string signed_change(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? fmt::format("{:+.1f} %", 100. * *v) : std::string("-");
+}
+}  // namespace cell
+
 // --- the suite's tables --------------------------------------------------
 
 inline constexpr auto very_short = rows(
@@ -82,11 +114,15 @@ inline constexpr auto wall_impulse =
          field("sph_pas", &ImpulseRow::sph), field("foam_pas", &ImpulseRow::foam));
 
 inline constexpr auto short_term = rows(
-    "short_term.csv", field("solver", &ShortTermRow::solver), field("c0", &ShortTermRow::c0),
-    field("st", &ShortTermRow::st), field("peak_pa", &ShortTermRow::peak_pa),
-    field("peak_abs_pa", &ShortTermRow::peak_abs_pa), field("y_m", &ShortTermRow::y_m),
-    field("mean_pa", &ShortTermRow::mean_pa), field("repro_rel", &ShortTermRow::repro_rel),
-    field("ct_s", &ShortTermRow::ct_s), text("status", &ShortTermRow::status));
+    "short_term.csv", field("solver", &ShortTermRow::solver).md("solver", cell::solver),
+    field("c0", &ShortTermRow::c0), field("st", &ShortTermRow::st).md("ST [s]", cell::number),
+    field("peak_pa", &ShortTermRow::peak_pa).md("gauge [Pa]", cell::g4),
+    field("peak_abs_pa", &ShortTermRow::peak_abs_pa).md("absolute [Pa]", cell::g4),
+    field("y_m", &ShortTermRow::y_m).md("y [m]", cell::g4),
+    field("mean_pa", &ShortTermRow::mean_pa).md("mean 6-10 ms [Pa]", cell::g4),
+    field("repro_rel", &ShortTermRow::repro_rel).md("v0 x 1.01 change", cell::change),
+    field("ct_s", &ShortTermRow::ct_s).md("CT [s]", cell::g4),
+    text("status", &ShortTermRow::status).md("status", cell::words));
 
 inline constexpr auto long_term = rows(
     "long_term.csv", field("solver", &LongTermRow::solver), field("fr", &LongTermRow::fr),
@@ -98,10 +134,13 @@ inline constexpr auto long_term = rows(
     field("ct_s", &LongTermRow::ct_s), text("status", &LongTermRow::status));
 
 inline constexpr auto dam_break =
-    rows("dam_break.csv", field("solver", &DamBreakRow::solver), field("metric", &DamBreakRow::metric),
-         field("z_or_x", &DamBreakRow::z_or_x), field("measured", &DamBreakRow::measured),
-         field("experiment", &DamBreakRow::experiment), field("rel_err", &DamBreakRow::rel_err),
-         text("status", &DamBreakRow::status));
+    rows("dam_break.csv", field("solver", &DamBreakRow::solver).md("solver", cell::solver_short),
+         field("metric", &DamBreakRow::metric).md("metric", cell::words),
+         field("z_or_x", &DamBreakRow::z_or_x).md("Z, tau or y [m]", cell::g4d),
+         field("measured", &DamBreakRow::measured).md("measured", cell::g4),
+         field("experiment", &DamBreakRow::experiment).md("experiment", cell::g4),
+         field("rel_err", &DamBreakRow::rel_err).md("rel. error", cell::signed_change),
+         text("status", &DamBreakRow::status).md("status", cell::words));
 
 inline constexpr auto runs =
     rows("runs.csv", field("solver", &RunRow::solver), field("scene", &RunRow::scene),
@@ -195,6 +234,29 @@ template <class Table>
 std::string csv(const Table& t, const std::vector<typename Table::row_type>& rows) {
   std::string o = header(t) + "\n";
   for (const auto& r : rows) o += line(t, r) + "\n";
+  return o;
+}
+
+/// The table's Markdown form: its columns that have a heading, each row's
+/// cells through the column's own formatting.
+template <class Table>
+std::string markdown(const Table& t, const std::vector<typename Table::row_type>& rows) {
+  std::string head = "|", rule = "|";
+  auto heading = [&](const auto& f) {
+    if (!f.heading) return;
+    head.append(" ").append(f.heading).append(" |");
+    rule.append("---|");
+  };
+  std::apply([&](const auto&... f) { (heading(f), ...); }, t.fields);
+  std::string o = head + "\n" + rule + "\n";
+  for (const auto& r : rows) {
+    o += "|";
+    auto put = [&](const auto& f) {
+      if (f.heading) o.append(" ").append(f.cell(r.*(f.member))).append(" |");
+    };
+    std::apply([&](const auto&... f) { (put(f), ...); }, t.fields);
+    o += "\n";
+  }
   return o;
 }
 

@@ -121,7 +121,4 @@ struct DamBreakRow {
 [[nodiscard]] std::vector<DamBreakRow> dam_break_rows(const scene::Scene& s, const ExperimentData& e,
                                                       const Record* sph, const Record* foam);
 
-/// The rows as a Markdown table (tables.md, REPORT.md).
-[[nodiscard]] std::string dam_break_markdown(const std::vector<DamBreakRow>& rows);
-
 }  // namespace impact::compare
