@@ -109,6 +109,40 @@ TEST(Plan, CommandIsTheSolversOwn) {
                                                            "--np", "3", "--set", "a.b=1"}));
 }
 
+TEST(Plan, ScheduleGivesTheCaseItsRanksByItsMeshAndTheSphTheCoresLeft) {
+  // A small case runs on one rank, the SPH beside it on the other cores.
+  const plan::Schedule quick = plan::schedule(5120., 0, false, 2);
+  EXPECT_EQ(quick.np, 1);
+  EXPECT_TRUE(quick.side_by_side);
+  EXPECT_EQ(quick.sph_threads, 1);
+  // A large case takes every core; the SPH runs before it, on its own threads.
+  const plan::Schedule full = plan::schedule(40000., 0, false, 2);
+  EXPECT_EQ(full.np, 2);
+  EXPECT_FALSE(full.side_by_side);
+  EXPECT_EQ(full.sph_threads, 0);
+  // --np is kept; the cores it leaves go to the SPH.
+  const plan::Schedule asked = plan::schedule(40000., 3, false, 8);
+  EXPECT_EQ(asked.np, 3);
+  EXPECT_TRUE(asked.side_by_side);
+  EXPECT_EQ(asked.sph_threads, 5);
+  // Nothing beside the SPH without OpenFOAM runs, or on one core.
+  EXPECT_FALSE(plan::schedule(5120., 0, true, 2).side_by_side);
+  const plan::Schedule one = plan::schedule(5120., 0, false, 1);
+  EXPECT_EQ(one.np, 1);
+  EXPECT_FALSE(one.side_by_side);
+  // An SPH run's threads reach its command line, and are not part of its stamp.
+  const fs::path d = test::temp_dir("plan-threads");
+  write(d / "x.toml", "[geometry]\nh0 = 1\n");
+  plan::RunSpec r{plan::Solver::sph, d / "x.toml", {}, d, d / "x.h5"};
+  const std::string st = plan::stamp(r);
+  r.threads = 1;
+  const auto argv = plan::command(r, plan::Tools{"sph", "Allrun", 1});
+  ASSERT_GE(argv.size(), 2u);
+  EXPECT_EQ(argv[argv.size() - 2], "--threads");
+  EXPECT_EQ(argv.back(), "1");
+  EXPECT_EQ(plan::stamp(r), st);
+}
+
 TEST(Runner, ExitCodeAndOutputFiles) {
   const fs::path d = test::temp_dir("runner");
   const plan::Exit x = plan::run_local({{"sh", "-c", "echo out; echo err >&2; exit 3"}, d / "o", d / "e"});

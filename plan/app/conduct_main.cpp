@@ -8,6 +8,9 @@
 ///        figures with compare. `./Allrun` calls it once per scene.
 ///        Exit codes: impact/scene/exit_codes.hpp.
 #include <fmt/format.h>
+#include <sched.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -15,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -72,9 +76,24 @@ void must_run(const plan::Launch& l, const std::string& name, const fs::path& lo
 struct Options {
   fs::path scene, out, root, build;
   bool quick = false, rerun = false, sph_only = false;
-  int np = 1;
+  int np = 0;               ///< OpenFOAM ranks; 0: by the mesh (schedule)
   plan::Launcher launcher;  ///< where the solvers run (compare runs here)
 };
+
+int cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof set, &set) == 0 ? std::max(1, CPU_COUNT(&set))
+                                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// The scene's schedule on the cores this process may use: the OpenFOAM
+/// case's square cells decide its ranks unless --np says.
+plan::Schedule schedule(const scene::Scene& s, const Options& o) {
+  // the square cells (an incompressible case's graded rows above them are few)
+  const double cells = (s.geometry.L / s.foam.cell) * (std::min(s.geometry.height, s.foam_square_top()) / s.foam.cell);
+  return plan::schedule(cells, o.np, o.sph_only, cores());
+}
 
 /// One solver run of the scene: kept when up to date, made otherwise.
 void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options& o, const std::string& name,
@@ -107,7 +126,8 @@ int conduct(const Options& o) {
     if (const std::string why = s.foam_refusal(); !why.empty()) throw scene::SceneError(why + " (--sph-only runs the SPH alone)");
   const fs::path dir = o.out / name;
   fs::create_directories(dir);
-  const plan::Tools tools{o.build / "sph" / "sph", o.root / "foam_case" / "Allrun", o.np};
+  const plan::Schedule sc = schedule(s, o);
+  const plan::Tools tools{o.build / "sph" / "sph", o.root / "foam_case" / "Allrun", sc.np};
   const bool repro = s.reaches_short_term();
   std::vector<std::string> repro_sets = sets;
   repro_sets.push_back(s.repro_override());
@@ -117,8 +137,11 @@ int conduct(const Options& o) {
   const auto sph = [&](const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
     const fs::path d = dir / sub;
     fs::create_directories(d);
-    const plan::RunSpec r{plan::Solver::sph, o.scene, with, d, d / (name + ".h5")};
-    solver_run(r, tools, o, name, label, d / "summary.txt", d / "log.sph");
+    plan::RunSpec r{plan::Solver::sph, o.scene, with, d, d / (name + ".h5")};
+    r.threads = sc.sph_threads;
+    solver_run(r, tools, o, name,
+               sc.side_by_side ? fmt::format("{} ({} thread(s), beside the OpenFOAM runs)", label, sc.sph_threads) : label,
+               d / "summary.txt", d / "log.sph");
     return r.output;
   };
   const auto foam = [&](const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
@@ -128,20 +151,49 @@ int conduct(const Options& o) {
     solver_run(r, tools, o, name, label, log, log);
     return d;
   };
-  const fs::path h5 = sph("sph", sets, "SPH run");
+  // Each solver's runs in turn; the two solvers side by side where the schedule says.
+  fs::path h5, h5_repro, c, c_repro;
+  const auto sph_runs = [&] {
+    h5 = sph("sph", sets, "SPH run");
+    if (repro) h5_repro = sph("sph-repro", repro_sets, "SPH run with v0 x 1.01");
+  };
+  const auto foam_runs = [&] {
+    c = foam("foam", sets, "OpenFOAM run");
+    if (repro) c_repro = foam("foam-repro", repro_sets, "OpenFOAM run with v0 x 1.01");
+  };
+  if (sc.side_by_side) {
+    std::exception_ptr foam_failed;
+    {
+      std::jthread beside([&] {
+        try {
+          foam_runs();
+        } catch (...) {
+          foam_failed = std::current_exception();
+          plan::interrupt();  // the SPH's runs stop too: the job has failed
+        }
+      });
+      try {
+        sph_runs();
+      } catch (...) {
+        plan::interrupt();  // stop the OpenFOAM run beside it, then report this failure
+        throw;
+      }
+    }
+    if (foam_failed) std::rethrow_exception(foam_failed);
+  } else {
+    sph_runs();
+    if (!o.sph_only) foam_runs();
+  }
   {
     const std::string ct = first_line(dir / "sph" / "summary.txt", "CT");
     summary.push_back(fmt::format("{:<22} SPH       {}", name, ct.empty() ? "(CT in the run file)" : ct));
   }
   compare_args.insert(compare_args.end(), {"--sph", h5.string()});
-  if (repro) compare_args.insert(compare_args.end(), {"--sph-repro", sph("sph-repro", repro_sets, "SPH run with v0 x 1.01").string()});
+  if (repro) compare_args.insert(compare_args.end(), {"--sph-repro", h5_repro.string()});
   if (!o.sph_only) {
-    const fs::path c = foam("foam", sets, "OpenFOAM run");
     summary.push_back(fmt::format("{:<22} OpenFOAM  {}", name, first_line(c / "COMPLETE", "")));
     compare_args.insert(compare_args.end(), {"--foam", c.string()});
-    if (repro)
-      compare_args.insert(compare_args.end(),
-                          {"--foam-repro", foam("foam-repro", repro_sets, "OpenFOAM run with v0 x 1.01").string()});
+    if (repro) compare_args.insert(compare_args.end(), {"--foam-repro", c_repro.string()});
   }
 
   stage(name + ": tables and figures");
@@ -177,7 +229,8 @@ int main(int argc, char** argv) {
   app.add_option("--root", o.root, "The suite's source folder (foam_case/, data/)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--build", o.build, "The build folder (sph/sph, compare/compare)")->required()->check(CLI::ExistingDirectory);
   app.add_flag("--quick", o.quick, "Coarse resolutions (Scene::quick_overrides)");
-  app.add_option("--np", o.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
+  app.add_option("--np", o.np, "MPI ranks of the OpenFOAM runs (default: by the mesh, and the SPH runs beside them where they leave cores free)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--rerun", o.rerun, "Run again even where a complete, up-to-date run is present");
   app.add_flag("--sph-only", o.sph_only, "Skip the OpenFOAM runs");
   std::string launcher = "local";

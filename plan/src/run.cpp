@@ -75,11 +75,21 @@ void clear_stamp(const RunSpec& r) {
   fs::remove(r.dir / "stamp", ec);
 }
 
+Schedule schedule(double foam_cells, int np_asked, bool sph_only, int cores) {
+  Schedule sc;
+  cores = std::max(1, cores);
+  sc.np = np_asked > 0 ? np_asked : foam_cells >= kCellsForEveryCore ? cores : 1;
+  sc.side_by_side = !sph_only && sc.np < cores;
+  if (sc.side_by_side) sc.sph_threads = cores - sc.np;
+  return sc;
+}
+
 std::vector<std::string> command(const RunSpec& r, const Tools& t) {
   std::vector<std::string> argv;
   if (r.solver == Solver::sph) {
     argv = {t.sph.string(), "run", r.scene.string(), "--out", r.output.parent_path().string(), "--name",
             r.output.stem().string()};
+    if (r.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(r.threads)});
   } else {
     argv = {t.foam_allrun.string(), r.scene.string(), "--out", r.output.string(), "--np", std::to_string(t.np)};
   }
@@ -96,7 +106,7 @@ Launcher resources(const RunSpec& r, const Tools& t, Launcher how) {
     how.cpus_per_task = 1;
   } else {
     how.tasks = 1;
-    how.cpus_per_task = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    how.cpus_per_task = r.threads > 0 ? r.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   }
   return how;
 }

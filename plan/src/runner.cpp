@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -57,6 +58,7 @@ void catch_interrupts() {
 }
 
 bool interrupted() noexcept { return g_interrupted; }
+void interrupt() noexcept { g_interrupted = true; }
 
 Exit run_local(const Launch& l) {
   if (l.argv.empty()) throw std::runtime_error("run_local: an empty command line");
@@ -69,7 +71,10 @@ Exit run_local(const Launch& l) {
   // the user sets no wait policy (libgomp spins some 300,000): the paper
   // scene to 5e-4 s took 7.1 s alone on 2 cores (7.0 spinning, 7.3 passive)
   // and 13.5 s beside another job (18.0 spinning).
-  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) ::setenv("GOMP_SPINCOUNT", "1000", 0);
+  static std::once_flag spin;  // runs may start from two threads
+  std::call_once(spin, [] {
+    if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) ::setenv("GOMP_SPINCOUNT", "1000", 0);
+  });
   std::fflush(nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();

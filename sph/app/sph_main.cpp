@@ -67,6 +67,11 @@ int main(int argc, char** argv) {
       ->type_name("NAME")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run_cmd->add_flag("--quiet", quiet, "No progress lines on stderr");
+  int threads = 0;
+  CLI::Option* threads_opt =
+      run_cmd->add_option("--threads", threads, "OpenMP threads, instead of the scene's [sph] threads (the results do not depend on them)")
+          ->type_name("N")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run_cmd->add_option("--set", overrides, "Override one scene key (value in TOML syntax); repeatable")
       ->type_name("table.key=value")
       ->allow_extra_args(false)
@@ -102,6 +107,10 @@ int main(int argc, char** argv) {
     } catch (const scene::SceneError& e) {
       return usage_error(app, e.what());
     }
+  }
+  if (threads_opt->count() > 0) {
+    if (threads < 1 || threads > 1024) return usage_error(app, "--threads " + std::to_string(threads) + ": expected 1 to 1024");
+    opt.threads = threads;
   }
   opt.out_dir = out_dir;
   opt.progress = !quiet;

@@ -280,7 +280,8 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   // integrator and rates: about 450 bytes per particle.
   scene::require_memory(s, "SPH particles", static_cast<double>(s.sph_particle_count()), 450.);
   SolverOptions so;
-  if (s.sph.threads == 0) so.threads = free_cores();
+  if (opt.threads) so.threads = *opt.threads;
+  else if (s.sph.threads == 0) so.threads = free_cores();
   Solver S(s, build_impact(s), so);
   // The observables' loops run on the solver's threads too: a team of the
   // runtime's default size would keep an idle thread spinning between

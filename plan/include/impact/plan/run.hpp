@@ -27,6 +27,9 @@ struct RunSpec {
   /// What the solver writes: the SPH run file (`<name>.h5`), or the OpenFOAM
   /// case folder, which the case's Allrun makes anew.
   std::filesystem::path output;
+  /// An SPH run's threads (`sph run --threads`; 0: the scene's). Not part of
+  /// the stamp: the results do not depend on them.
+  int threads = 0;
 };
 
 /// What a run depends on: the solver, the scene file's text and the
@@ -51,11 +54,29 @@ struct Tools {
   int np = 1;                         ///< MPI ranks of an OpenFOAM run
 };
 
+/// \brief How a scene's runs share the machine's cores.
+///
+/// The OpenFOAM case takes `np_asked` ranks (> 0), else every core from
+/// kCellsForEveryCore cells on and one rank below (measured on 2 cores: the
+/// paper scene's 32,000 cells ran 92 s serial, 56 s on 2 ranks; the quick
+/// paper scene's 5,120 cells 14 s serial, 22 s on 2 ranks). Where the case
+/// leaves cores free, the SPH runs go beside the OpenFOAM runs on those
+/// (each solver's runs in turn); else the SPH runs first, on the scene's
+/// threads, then the OpenFOAM runs.
+struct Schedule {
+  int np = 1;                 ///< the OpenFOAM case's ranks
+  int sph_threads = 0;        ///< the SPH's threads beside the case; 0: the scene's
+  bool side_by_side = false;  ///< the two solvers' runs at once
+};
+inline constexpr double kCellsForEveryCore = 20000.;
+[[nodiscard]] Schedule schedule(double foam_cells, int np_asked, bool sph_only, int cores);
+
 /// The solver's command line for the run.
 [[nodiscard]] std::vector<std::string> command(const RunSpec& r, const Tools& t);
 
 /// `how` with what the run asks of it: an OpenFOAM run its MPI ranks as
-/// tasks of one core each, an SPH run one task with this machine's cores.
+/// tasks of one core each, an SPH run one task with its threads (or this
+/// machine's cores) as CPUs.
 [[nodiscard]] Launcher resources(const RunSpec& r, const Tools& t, Launcher how);
 
 }  // namespace impact::plan

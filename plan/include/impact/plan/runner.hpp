@@ -62,5 +62,8 @@ struct Launcher {
 /// child's process group) instead of ending this process at once.
 void catch_interrupts();
 [[nodiscard]] bool interrupted() noexcept;
+/// Sets the same flag from this process: every run still going stops (a
+/// job whose other run has failed).
+void interrupt() noexcept;
 
 }  // namespace impact::plan

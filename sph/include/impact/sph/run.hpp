@@ -19,6 +19,9 @@ struct RunOptions {
   std::optional<double> end_time;        ///< overrides [run] end_time
   bool progress = true;                  ///< progress line on stderr
   double progress_every_s = 2.;          ///< wall seconds between progress lines
+  /// OpenMP threads, instead of the scene's [sph] threads (the results do
+  /// not depend on them: each particle's sums run in the same order).
+  std::optional<int> threads;
 };
 
 /// \brief What a finished run reports.
