@@ -27,6 +27,10 @@ expect_exit("bad end" ${EXIT_USAGE} "sph: --end -1: expected a positive time in 
   ${SPH} run ${scene} --out ${WORK}/out --end -1)
 expect_exit("zero end" ${EXIT_USAGE} "--end 0: expected a positive time"
   ${SPH} run ${scene} --out ${WORK}/out --end 0)
+expect_exit("zero threads" ${EXIT_USAGE} "--threads 0: expected 1 to 1024"
+  ${SPH} run ${scene} --out ${WORK}/out --threads 0)
+expect_exit("threads not a number" ${EXIT_USAGE} "--threads"
+  ${SPH} run ${scene} --out ${WORK}/out --threads two)
 expect_exit("end not a number" ${EXIT_USAGE} "--end 1ms: expected a positive time"
   ${SPH} run ${scene} --out ${WORK}/out --end 1ms)
 expect_exit("infinite end" ${EXIT_USAGE} "--end inf: expected a positive time in seconds, at most 1e3"
