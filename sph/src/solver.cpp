@@ -58,12 +58,15 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
       inflow_(s),
       p_floor_(s.pressure_floor()) {
   const Real h = s.h(), c0 = s.fluid.c0;
-  diffusion_ = {s.sph.xi * h * c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.g / (c0 * c0) : 0.};
-  viscosity_ = {19.6 * s.fluid.nu, 0.01 * h * h};
-  riemann_ = {c0, s.sph.riemann_eta / c0};
-  riemann_continuity_ = {1. / c0, (s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.rho0 * s.fluid.g : 0.};
+  using P = PairReal;  // the terms' coefficients in the pair pass's precision
+  diffusion_ = {static_cast<P>(s.sph.xi * h * c0),
+                static_cast<P>((s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.g / (c0 * c0) : 0.)};
+  viscosity_ = {static_cast<P>(19.6 * s.fluid.nu), static_cast<P>(0.01 * h * h)};
+  riemann_ = {static_cast<P>(c0), static_cast<P>(s.sph.riemann_eta / c0)};
+  riemann_continuity_ = {static_cast<P>(1. / c0),
+                         static_cast<P>((s.physics.gravity && s.sph.diffusion_hydrostatic) ? s.fluid.rho0 * s.fluid.g : 0.)};
   mirror_wall_ = {nullptr, nullptr, g_, 1. / (c0 * c0), p_floor_};
-  lennard_jones_ = {s.sph.lj_D, s.sph.d0, s.sph.lj_p1, s.sph.lj_p2};
+  lennard_jones_ = {static_cast<P>(s.sph.lj_D), static_cast<P>(s.sph.d0), s.sph.lj_p1, s.sph.lj_p2};
   // The flow's speed scale: v0, or for water let go at rest (a dam break) the
   // collapsing column's front speed 2 sqrt(g h0).
   const double u_scale = s.geometry.v0 > 0. ? s.geometry.v0 : 2. * std::sqrt(s.fluid.g * s.geometry.h0);
@@ -149,8 +152,11 @@ void Solver::refresh_state() {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   const bool adami = !boundary_evolves_;  // Adami's wall state (also kept with the Riemann wall, for the probes)
   auto side = [this](std::ptrdiff_t i) {
+    using P = PairReal;  // the pair pass's precision
     const Real r = P_.rho[i], inv = 1. / r;
-    sides_[i] = {P_.u[i], P_.v[i], P_.log_rho[i], r, inv, P_.mass[i], P_.mass[i] * inv, P_.p[i] * inv * inv};
+    sides_[i] = {static_cast<P>(P_.u[i]),    static_cast<P>(P_.v[i]),    static_cast<P>(P_.log_rho[i]),
+                 static_cast<P>(r),          static_cast<P>(inv),        static_cast<P>(P_.mass[i]),
+                 static_cast<P>(P_.mass[i] * inv), static_cast<P>(P_.p[i] * inv * inv)};
   };
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -67,18 +67,20 @@ class Kernel {
     return 0.;
   }
 
-  /// F(r) with 1 / r given (the pair loop has it): no division.
-  [[nodiscard]] Real F(Real r, Real inv_r) const noexcept {
-    const Real q = r * inv_h_;
-    const Real s = sigma_ * inv_h_ * inv_h_;
+  /// F(r) with 1 / r given (the pair loop has it): no division; in the
+  /// pair pass's precision T (types.hpp, PairReal).
+  template <class T>
+  [[nodiscard]] T F(T r, T inv_r) const noexcept {
+    const T q = r * static_cast<T>(inv_h_);
+    const T s = static_cast<T>(sigma_ * inv_h_ * inv_h_);
     if (shape_ == KernelShape::wendland_c2) {
-      const Real t = std::max(1. - 0.5 * q, 0.);
-      return -5. * s * t * t * t;
+      const T t = std::max(T(1.) - T(0.5) * q, T(0.));
+      return T(-5.) * s * t * t * t;
     }
-    const Real t = std::max(2. - q, 0.);
-    const Real inner = s * (-3. + 2.25 * q);
-    const Real outer = -0.75 * s * t * t * h_ * inv_r;
-    return q < 1. ? inner : outer;
+    const T t = std::max(T(2.) - q, T(0.));
+    const T inner = s * (T(-3.) + T(2.25) * q);
+    const T outer = T(-0.75) * s * t * t * static_cast<T>(h_) * inv_r;
+    return q < T(1.) ? inner : outer;
   }
 
   /// F(r) = (dW/dr) / r, so that grad_i W_ij = (x_i - x_j) F(r_ij). Finite at r -> 0.

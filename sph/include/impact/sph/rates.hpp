@@ -62,24 +62,25 @@ struct MirrorWall {
   Real p_floor;    ///< [physics] pressure_floor (gauge), or -inf
 
   /// The wall particle `w` (index `iw`) as fluid side `f` sees it; `dy` = y_f - y_w.
-  [[nodiscard]] PairSide seen_by(const PairSide& f, const PairSide& w, std::int32_t iw, Real dy) const noexcept {
+  [[nodiscard]] PairSide seen_by(const PairSide& f, const PairSide& w, std::int32_t iw, Real dy_ab) const noexcept {
+    using P = PairReal;
     PairSide s = w;
-    const Real nxw = nx[iw], nyw = ny[iw];
-    if (nxw != 0. || nyw != 0.) {
-      const Real un = f.u * nxw + f.v * nyw;
-      s.u = f.u - 2. * un * nxw;
-      s.v = f.v - 2. * un * nyw;
+    const P nxw = static_cast<P>(nx[iw]), nyw = static_cast<P>(ny[iw]);
+    if (nxw != P(0.) || nyw != P(0.)) {
+      const P un = f.u * nxw + f.v * nyw;
+      s.u = f.u - P(2.) * un * nxw;
+      s.v = f.v - P(2.) * un * nyw;
     } else {
       s.u = -f.u;
       s.v = -f.v;
     }
-    const Real pf = f.p();
+    const P pf = f.p(), dy = static_cast<P>(dy_ab);
     // above the water the mirror holds air: no suction from wall particles
     // above f unless f itself is in tension
-    const Real head = pf + f.rho * g * dy;
-    const Real p = std::max(dy < 0. ? std::max(head, std::min(pf, 0.)) : head, p_floor);
-    s.rho = f.rho + (p - pf) * inv_c02;
-    s.inv_rho = 1. / s.rho;
+    const P head = pf + f.rho * static_cast<P>(g) * dy;
+    const P p = std::max(dy < P(0.) ? std::max(head, std::min(pf, P(0.))) : head, static_cast<P>(p_floor));
+    s.rho = f.rho + (p - pf) * static_cast<P>(inv_c02);
+    s.inv_rho = P(1.) / s.rho;
     s.log_rho = f.log_rho + (s.rho - f.rho) * f.inv_rho;
     s.vol = w.mass * s.inv_rho;
     s.prr = p * s.inv_rho * s.inv_rho;
@@ -156,14 +157,15 @@ class RatesVisitor {
  private:
   void visit(Acc& acc, const PairSide& a, const PairSide& b, bool b_fluid, std::int32_t j, Real rx, Real ry,
              Real r2) const noexcept {
+    using P = PairReal;
     PairGeom g;
-    g.rx = rx;
-    g.ry = ry;
-    g.r2 = r2;
-    g.r = std::sqrt(r2);
-    g.inv_r = 1. / g.r;
+    g.rx = static_cast<P>(rx);
+    g.ry = static_cast<P>(ry);
+    g.r2 = static_cast<P>(r2);
+    g.r = std::sqrt(g.r2);
+    g.inv_r = P(1.) / g.r;
     g.F = W_.F(g.r, g.inv_r);
-    g.vdotr = (a.u - b.u) * rx + (a.v - b.v) * ry;
+    g.vdotr = (a.u - b.u) * g.rx + (a.v - b.v) * g.ry;
     g.a_fluid = acc.fluid;
     g.b_fluid = b_fluid;
     PairSum s;

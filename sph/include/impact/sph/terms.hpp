@@ -16,28 +16,29 @@
 
 namespace impact::sph {
 
-/// \brief What a term reads of one particle of the pair: one cache line per
-///        particle, refreshed from the state before each pass.
-struct alignas(64) PairSide {
-  Real u, v;      ///< velocity [m/s]
-  Real log_rho;   ///< log of density
-  Real rho;       ///< density [kg/m3]
-  Real inv_rho;   ///< 1 / rho
-  Real mass;      ///< [kg/m]
-  Real vol;       ///< m / rho [m2]
-  Real prr;       ///< p / rho^2
+/// \brief What a term reads of one particle of the pair, in the pair pass's
+///        precision: one cache line per particle in double, half of one in
+///        float; refreshed from the state before each pass.
+struct alignas(sizeof(PairReal) * 8) PairSide {
+  PairReal u, v;      ///< velocity [m/s]
+  PairReal log_rho;   ///< log of density
+  PairReal rho;       ///< density [kg/m3]
+  PairReal inv_rho;   ///< 1 / rho
+  PairReal mass;      ///< [kg/m]
+  PairReal vol;       ///< m / rho [m2]
+  PairReal prr;       ///< p / rho^2
 
   /// The gauge pressure p = prr rho^2 [Pa].
-  [[nodiscard]] Real p() const noexcept { return prr * rho * rho; }
+  [[nodiscard]] PairReal p() const noexcept { return prr * rho * rho; }
 };
 
 /// \brief The geometry of the pair: r_ab = x_a - x_b, grad_a W_ab = r_ab F.
 struct PairGeom {
-  Real rx, ry;   ///< r_ab [m]
-  Real r2, r;    ///< |r_ab|^2, |r_ab|
-  Real inv_r;    ///< 1 / |r_ab|
-  Real F;        ///< (dW/dr) / r
-  Real vdotr;    ///< (v_a - v_b) . r_ab
+  PairReal rx, ry;   ///< r_ab [m]
+  PairReal r2, r;    ///< |r_ab|^2, |r_ab|
+  PairReal inv_r;    ///< 1 / |r_ab|
+  PairReal F;        ///< (dW/dr) / r
+  PairReal vdotr;    ///< (v_a - v_b) . r_ab
   bool a_fluid, b_fluid;  ///< false for boundary particles
 };
 
@@ -48,9 +49,9 @@ struct PairGeom {
 /// momentum is conserved pair by pair), plus a_a += f_a r_ab, a_b -= f_b r_ab.
 /// Accelerations of boundary particles are computed and never used.
 struct PairSum {
-  Real dlr_a = 0., dlr_b = 0.;
-  Real q = 0.;
-  Real f_a = 0., f_b = 0.;
+  PairReal dlr_a = PairReal(0.), dlr_b = PairReal(0.);
+  PairReal q = PairReal(0.);
+  PairReal f_a = PairReal(0.), f_b = PairReal(0.);
 };
 
 /// \brief A term the scene leaves out.
@@ -79,12 +80,12 @@ struct Continuity {
 /// (log rho_b - log rho_a)_H = (g / c0^2) (y_a - y_b) to first order, is taken
 /// off first (Antuono et al. 2012), so that a still layer stays still.
 struct DensityDiffusion {
-  Real k;      ///< xi h c0 [m2/s]
-  Real hyd_k;  ///< g / c0^2 [1/m] with the hydrostatic correction, else 0
+  PairReal k;      ///< xi h c0 [m2/s]
+  PairReal hyd_k;  ///< g / c0^2 [1/m] with the hydrostatic correction, else 0
 
   void operator()(const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) const noexcept {
-    const Real dlog = (b.log_rho - a.log_rho) - hyd_k * g.ry;  // antisymmetric in a, b
-    const Real w = -2. * k * dlog * g.F;
+    const PairReal dlog = (b.log_rho - a.log_rho) - hyd_k * g.ry;  // antisymmetric in a, b
+    const PairReal w = -PairReal(2.) * k * dlog * g.F;
     s.dlr_a += b.vol * w;
     s.dlr_b -= a.vol * w;
   }
@@ -103,11 +104,11 @@ struct PressureGradient {
 ///        eps = 0.01. The paper's V_b is read as m_b / rho_ab, rho_ab the pair's
 ///        mean density: equal at uniform density, and symmetric in a, b.
 struct Viscosity {
-  Real k;       ///< 19.6 nu [m2/s]
-  Real eps_h2;  ///< 0.01 h^2 [m2]
+  PairReal k;       ///< 19.6 nu [m2/s]
+  PairReal eps_h2;  ///< 0.01 h^2 [m2]
 
   void operator()(const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) const noexcept {
-    s.q += 2. * k * g.vdotr / ((a.rho + b.rho) * (g.r2 + eps_h2));
+    s.q += PairReal(2.) * k * g.vdotr / ((a.rho + b.rho) * (g.r2 + eps_h2));
   }
 };
 
@@ -118,13 +119,13 @@ struct Viscosity {
 ///        dU = (v_a - v_b) . e_ab > 0 only (e_ab from a to b), beta = min(eta dU / c0, 1),
 ///        rho_ab / (rho_a rho_b) = (1 / rho_a + 1 / rho_b) / 2.
 struct RiemannDissipation {
-  Real c0;      ///< [m/s]
-  Real eta_c0;  ///< eta / c0 [s/m]
+  PairReal c0;      ///< [m/s]
+  PairReal eta_c0;  ///< eta / c0 [s/m]
 
   void operator()(const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) const noexcept {
-    const Real dU = std::max(-g.vdotr * g.inv_r, 0.);
-    const Real beta = std::min(eta_c0 * dU, 1.);
-    s.q -= 0.5 * beta * c0 * dU * (a.inv_rho + b.inv_rho);
+    const PairReal dU = std::max(-g.vdotr * g.inv_r, PairReal(0.));
+    const PairReal beta = std::min(eta_c0 * dU, PairReal(1.));
+    s.q -= PairReal(0.5) * beta * c0 * dU * (a.inv_rho + b.inv_rho);
   }
 };
 
@@ -138,12 +139,12 @@ struct RiemannDissipation {
 ///        `rho0_g` the hydrostatic jump -rho0 g (y_a - y_b) is taken off first,
 ///        so that a still tank stays still.
 struct RiemannContinuity {
-  Real inv_c0;  ///< 1 / c0 [s/m]
-  Real rho0_g;  ///< rho0 g [Pa/m] with the hydrostatic correction, else 0
+  PairReal inv_c0;  ///< 1 / c0 [s/m]
+  PairReal rho0_g;  ///< rho0 g [Pa/m] with the hydrostatic correction, else 0
 
   void operator()(const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) const noexcept {
-    const Real dp = (a.p() - b.p()) + rho0_g * g.ry;  // antisymmetric in a, b
-    const Real w = 2. * dp * g.r * g.F * inv_c0 / (a.rho + b.rho);
+    const PairReal dp = (a.p() - b.p()) + rho0_g * g.ry;  // antisymmetric in a, b
+    const PairReal w = PairReal(2.) * dp * g.r * g.F * inv_c0 / (a.rho + b.rho);
     s.dlr_a += b.vol * w;
     s.dlr_b -= a.vol * w;
   }
@@ -154,27 +155,27 @@ struct RiemannContinuity {
 ///        f = D ((d0 / r)^p1 - (d0 / r)^p2) r_fb / r^2 (the paper prints a unit
 ///        vector, which is not dimensionally an acceleration).
 struct LennardJones {
-  Real D;    ///< [m2/s2]
-  Real d0;   ///< [m]
+  PairReal D;    ///< [m2/s2]
+  PairReal d0;   ///< [m]
   int p1, p2;
 
   /// The acceleration's factor along r_fb: f / r_fb, zero from r = d0 on.
-  [[nodiscard]] Real factor(Real r2, Real inv_r) const noexcept {
-    if (r2 >= d0 * d0) return 0.;
-    const Real q = d0 * inv_r;
+  [[nodiscard]] PairReal factor(PairReal r2, PairReal inv_r) const noexcept {
+    if (r2 >= d0 * d0) return PairReal(0.);
+    const PairReal q = d0 * inv_r;
     return D * (ipow(q, p1) - ipow(q, p2)) * inv_r * inv_r;
   }
 
   void operator()(const PairSide&, const PairSide&, const PairGeom& g, PairSum& s) const noexcept {
     if (g.a_fluid == g.b_fluid) return;
-    const Real f = factor(g.r2, g.inv_r);
+    const PairReal f = factor(g.r2, g.inv_r);
     if (g.a_fluid) s.f_a += f;  // a_a += f r_ab, pushes a away from the wall
     else s.f_b += f;          // a_b += f r_ba = -f r_ab
   }
 
  private:
-  static Real ipow(Real x, int e) noexcept {
-    Real y = 1.;
+  static PairReal ipow(PairReal x, int e) noexcept {
+    PairReal y = PairReal(1.);
     for (int k = 0; k < e; ++k) y *= x;
     return y;
   }
@@ -182,7 +183,7 @@ struct LennardJones {
 
 /// \brief The pair's part of the time-step limit, eq. (8):
 ///        zeta_a = h max_b |v_ab . x_ab| / |x_ab|^2 (this returns it without h).
-[[nodiscard]] inline Real time_step_rate(const PairGeom& g) noexcept {
+[[nodiscard]] inline PairReal time_step_rate(const PairGeom& g) noexcept {
   return std::abs(g.vdotr) * g.inv_r * g.inv_r;
 }
 

@@ -10,6 +10,16 @@ namespace impact::sph {
 using Real = double;
 using Vec2 = Eigen::Matrix<Real, 2, 1>;
 
+/// What the pair pass computes in: the pair sides, the pair's geometry, the
+/// kernel's gradient and the terms. Positions, the state and the rates'
+/// sums stay in Real. float with the build option IMPACT_SPH_PAIR_FLOAT
+/// (docs/performance.md has what it costs in accuracy and saves in time).
+#ifdef IMPACT_SPH_PAIR_FLOAT
+using PairReal = float;
+#else
+using PairReal = double;
+#endif
+
 /// Particle kinds. Boundary particles never move; the inflow buffer moves at v0.
 enum class Kind : std::uint8_t {
   fluid = 0,
