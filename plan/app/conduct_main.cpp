@@ -205,13 +205,26 @@ int conduct(const Options& o) {
   report.insert(report.end(), compare_args.begin(), compare_args.end());
   report.insert(report.end(), {"--data", (o.root / "data").string(), "--out", dir.string()});
   const fs::path log = dir / "log.compare";
-  must_run({report, log, log}, name + ": compare", log);
   if (s.regime() == scene::Regime::acoustic) {
+    // the SPH run's metrics beside the tables: each takes one core
     std::vector<std::string> metrics{compare.string(), "metrics", o.scene.string()};
     metrics.insert(metrics.end(), with_sets.begin(), with_sets.end());
     metrics.insert(metrics.end(), {"--sph", h5.string()});
     const fs::path mlog = dir / "log.metrics";
-    must_run({metrics, dir / "sph_metrics.txt", mlog}, name + ": compare metrics", mlog);
+    std::exception_ptr failed;
+    {
+      std::jthread beside([&] {
+        try {
+          must_run({metrics, dir / "sph_metrics.txt", mlog}, name + ": compare metrics", mlog);
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      });
+      must_run({report, log, log}, name + ": compare", log);
+    }
+    if (failed) std::rethrow_exception(failed);
+  } else {
+    must_run({report, log, log}, name + ": compare", log);
   }
   for (const auto& l : summary) std::printf("%s\n", l.c_str());
   return kExitOk;
