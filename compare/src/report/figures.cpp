@@ -101,11 +101,28 @@ const char* solver_colour(const std::string& solver) {
 
 namespace {
 
-const Snapshot* snapshot_at(const Record& r, double t, double tol) {
+/// The run's snapshot at time t (within half its sampling interval), or none.
+const Snapshot* snapshot_at(const Record& r, double t) {
+  const double tol = r.t.size() > 1 ? 0.5 * (r.t[1] - r.t[0]) : 1e-9;
   for (const Snapshot& s : r.snapshots)
     if (std::abs(s.t - t) <= tol) return &s;
   return nullptr;
 }
+
+/// A snapshot figure's panels (field.gp, flow.gp), one per run: its data
+/// file, its title and half the run's particle spacing or cell.
+struct Panels {
+  std::vector<std::string> files, titles;
+  std::vector<double> half;
+  void add(const scene::Scene& s, const Record& r, const std::string& file, const std::string& title) {
+    files.push_back(file);
+    titles.push_back(title);
+    half.push_back(0.5 * (r.solver == "sph" ? s.sph.d0 : s.foam.cell));
+  }
+  [[nodiscard]] bool empty() const noexcept { return files.empty(); }
+  /// `a` with the panels' lists.
+  PlotArgs& into(PlotArgs& a) const { return a.texts("panel_file", files).texts("panel_t", titles).nums("panel_half", half); }
+};
 
 /// Water only (SPH fluid particles, OpenFOAM cells with alpha >= 0.5) within
 /// the plotted window; returns the highest and lowest pressure of the water.
@@ -273,12 +290,10 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
   }
   // The flow at each snapshot time: water coloured by its speed.
   for (double st : s.run.snapshot_times) {
-    std::vector<std::string> files, titles;
-    std::vector<double> half;
+    Panels panels;
     double top = s.geometry.h0;
     for (const Record* r : in.runs()) {
-      const double tol = r->t.size() > 1 ? 0.5 * (r->t[1] - r->t[0]) : 1e-9;
-      const Snapshot* sn = snapshot_at(*r, st, tol);
+      const Snapshot* sn = snapshot_at(*r, st);
       if (!sn || sn->u.size() != sn->x.size()) continue;
       std::ostringstream o;
       o << "# x[m] y[m] |v|[m/s]\n";
@@ -289,22 +304,17 @@ std::vector<fs::path> long_term_figures(const Inputs& in, const Tables& t, const
       }
       const std::string file = "data/flow_" + r->solver + "_" + g(st) + ".dat";
       write_file(fig / file, o.str());
-      files.push_back(file);
-      titles.push_back(short_name(r->solver) + ", CT " + g(std::round(r->ct_s)) + " s");
-      half.push_back(0.5 * (r->solver == "sph" ? s.sph.d0 : s.foam.cell));
+      panels.add(s, *r, file, short_name(r->solver) + ", CT " + g(std::round(r->ct_s)) + " s");
     }
-    if (files.empty()) continue;
+    if (panels.empty()) continue;
     const std::string name = "flow_" + g(st);
     plot(gnuplot_script("flow.gp"), fig, name,
-         PlotArgs()
-             .text("png", name + ".png")
-             .text("fig_title", title + ": the flow at ST = " + g(st) + " s")
-             .num("L", s.geometry.L)
-             .num("ytop", std::min(s.geometry.height, 1.1 * top))
-             .num("cb_max", 2.5 * std::max(s.geometry.v0, std::sqrt(s.fluid.g * s.geometry.h0)))
-             .texts("panel_file", files)
-             .texts("panel_t", titles)
-             .nums("panel_half", half));
+         panels.into(PlotArgs()
+                         .text("png", name + ".png")
+                         .text("fig_title", title + ": the flow at ST = " + g(st) + " s")
+                         .num("L", s.geometry.L)
+                         .num("ytop", std::min(s.geometry.height, 1.1 * top))
+                         .num("cb_max", 2.5 * std::max(s.geometry.v0, std::sqrt(s.fluid.g * s.geometry.h0)))));
     out.push_back(fig / (name + ".png"));
   }
   if (in.experiment)
@@ -406,39 +416,33 @@ std::vector<fs::path> write_figures(const Inputs& in, const Tables& t, const fs:
   for (double st : s.run.snapshot_times) {
     // the jet climbs the wall after the very short term
     const double ytop = st > 10. * tA ? s.geometry.height : s.geometry.h0 + 0.15;
-    std::vector<std::string> files, titles;
-    std::vector<double> half;
+    Panels panels;
     // One scale for both panels: from the lowest water pressure (tension
     // shown down to -p_J) to the highest, p_J at least.
     double hi = pJ, lo = -0.1 * pJ;
     for (const Record* r : in.runs()) {
-      const double tol = r->t.size() > 1 ? 0.5 * (r->t[1] - r->t[0]) : 1e-9;
-      const Snapshot* sn = snapshot_at(*r, st, tol);
+      const Snapshot* sn = snapshot_at(*r, st);
       if (!sn) continue;
       const std::string file = "data/field_" + r->solver + "_" + g(st) + ".dat";
       const auto [pp, low] = field_data(*sn, x0, fig / file);
       hi = std::max(hi, pp);
       lo = std::min(lo, std::max(low, -pJ));
-      files.push_back(file);
-      titles.push_back(short_name(r->solver) + ", p_p = " + g(std::round(pp / 1e4) / 1e2) + " MPa (" +
-                       g(std::round(1e3 * pp / pJ) / 10.) + " % of p_J), lowest " + g(std::round(low / 1e4) / 1e2 + 0.) +
-                       " MPa, CT " + g(std::round(r->ct_s)) + " s");
-      half.push_back(0.5 * (r->solver == "sph" ? s.sph.d0 : s.foam.cell));
+      panels.add(s, *r, file,
+                 short_name(r->solver) + ", p_p = " + g(std::round(pp / 1e4) / 1e2) + " MPa (" +
+                     g(std::round(1e3 * pp / pJ) / 10.) + " % of p_J), lowest " + g(std::round(low / 1e4) / 1e2 + 0.) +
+                     " MPa, CT " + g(std::round(r->ct_s)) + " s");
     }
-    if (files.empty()) continue;
+    if (panels.empty()) continue;
     const std::string name = "field_" + g(st);
     plot(gnuplot_script("field.gp"), fig, name,
-         PlotArgs()
-             .text("png", name + ".png")
-             .text("fig_title", title + ": pressure field at ST = " + g(st) + " s")
-             .num("x0", x0)
-             .num("L", s.geometry.L)
-             .num("ytop", ytop)
-             .num("cb_lo", lo / 1e6)
-             .num("cb_hi", hi / 1e6)
-             .texts("panel_file", files)
-             .texts("panel_t", titles)
-             .nums("panel_half", half));
+         panels.into(PlotArgs()
+                         .text("png", name + ".png")
+                         .text("fig_title", title + ": pressure field at ST = " + g(st) + " s")
+                         .num("x0", x0)
+                         .num("L", s.geometry.L)
+                         .num("ytop", ytop)
+                         .num("cb_lo", lo / 1e6)
+                         .num("cb_hi", hi / 1e6)));
     out.push_back(fig / (name + ".png"));
   }
   return out;
