@@ -95,6 +95,31 @@ plan::Schedule schedule(const scene::Scene& s, const Options& o) {
   return plan::schedule(cells, o.np, o.sph_only, cores());
 }
 
+/// Runs `beside` on a thread of its own while `here` runs on this one, and
+/// rethrows a failure of either once both have ended (this one's first).
+/// With `stop_other`, a failure stops the other's run (plan::interrupt).
+template <class Beside, class Here>
+void side_by_side(const Beside& beside, const Here& here, bool stop_other) {
+  std::exception_ptr failed;
+  {
+    std::jthread t([&] {
+      try {
+        beside();
+      } catch (...) {
+        failed = std::current_exception();
+        if (stop_other) plan::interrupt();
+      }
+    });
+    try {
+      here();
+    } catch (...) {
+      if (stop_other) plan::interrupt();
+      throw;
+    }
+  }
+  if (failed) std::rethrow_exception(failed);
+}
+
 /// One solver run of the scene: kept when up to date, made otherwise.
 void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options& o, const std::string& name,
                 const std::string& label, const fs::path& log_out, const fs::path& log_err) {
@@ -162,24 +187,7 @@ int conduct(const Options& o) {
     if (repro) c_repro = foam("foam-repro", repro_sets, "OpenFOAM run with v0 x 1.01");
   };
   if (sc.side_by_side) {
-    std::exception_ptr foam_failed;
-    {
-      std::jthread beside([&] {
-        try {
-          foam_runs();
-        } catch (...) {
-          foam_failed = std::current_exception();
-          plan::interrupt();  // the SPH's runs stop too: the job has failed
-        }
-      });
-      try {
-        sph_runs();
-      } catch (...) {
-        plan::interrupt();  // stop the OpenFOAM run beside it, then report this failure
-        throw;
-      }
-    }
-    if (foam_failed) std::rethrow_exception(foam_failed);
+    side_by_side(foam_runs, sph_runs, true);  // one failed run stops the job's other
   } else {
     sph_runs();
     if (!o.sph_only) foam_runs();
@@ -211,18 +219,8 @@ int conduct(const Options& o) {
     metrics.insert(metrics.end(), with_sets.begin(), with_sets.end());
     metrics.insert(metrics.end(), {"--sph", h5.string()});
     const fs::path mlog = dir / "log.metrics";
-    std::exception_ptr failed;
-    {
-      std::jthread beside([&] {
-        try {
-          must_run({metrics, dir / "sph_metrics.txt", mlog}, name + ": compare metrics", mlog);
-        } catch (...) {
-          failed = std::current_exception();
-        }
-      });
-      must_run({report, log, log}, name + ": compare", log);
-    }
-    if (failed) std::rethrow_exception(failed);
+    side_by_side([&] { must_run({metrics, dir / "sph_metrics.txt", mlog}, name + ": compare metrics", mlog); },
+                 [&] { must_run({report, log, log}, name + ": compare", log); }, false);
   } else {
     must_run({report, log, log}, name + ": compare", log);
   }
