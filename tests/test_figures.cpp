@@ -22,12 +22,7 @@ namespace {
 
 bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream b;
-  b << f.rdbuf();
-  return b.str();
-}
+using impact::test::read_text;
 
 }  // namespace
 
@@ -50,7 +45,7 @@ TEST(Figures, EveryParameterReachesTheScriptAsWritten) {
                             .nums("half", {0.01, 0.0125, 1e-3 / 3.})
                             .texts("none", {});
   impact::compare::plot(d / "echo.gp", d, "echo", args);
-  std::istringstream out(read(d / "echo.txt"));
+  std::istringstream out(read_text(d / "echo.txt"));
   std::string line;
   std::getline(out, line);
   EXPECT_EQ(line, "the bore theory's loss: 'quoted'");
@@ -63,7 +58,7 @@ TEST(Figures, EveryParameterReachesTheScriptAsWritten) {
   std::getline(out, line);
   EXPECT_EQ(line, "0");  // an empty list is its count alone: gnuplot has no empty array
   // The parameter file begins with the command that redraws the figure.
-  EXPECT_EQ(read(d / "echo.par").rfind("# cd " + d.string() + " && gnuplot -c " + (d / "echo.gp").string() + " echo.par", 0),
+  EXPECT_EQ(read_text(d / "echo.par").rfind("# cd " + d.string() + " && gnuplot -c " + (d / "echo.gp").string() + " echo.par", 0),
             0u);
   fs::remove_all(d);
 }

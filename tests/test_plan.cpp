@@ -22,12 +22,7 @@ namespace {
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::ostringstream b;
-  b << f.rdbuf();
-  return b.str();
-}
+using impact::test::read_text;
 
 }  // namespace
 
@@ -148,12 +143,12 @@ TEST(Runner, ExitCodeAndOutputFiles) {
   const plan::Exit x = plan::run_local({{"sh", "-c", "echo out; echo err >&2; exit 3"}, d / "o", d / "e"});
   EXPECT_EQ(x.code, 3);
   EXPECT_FALSE(x.killed);
-  EXPECT_EQ(read(d / "o"), "out\n");
-  EXPECT_EQ(read(d / "e"), "err\n");
+  EXPECT_EQ(read_text(d / "o"), "out\n");
+  EXPECT_EQ(read_text(d / "e"), "err\n");
   // one file for both, and standard error echoed: the file still gets it
   const plan::Exit y = plan::run_local({{"sh", "-c", "echo out; echo err >&2"}, d / "b", d / "b", true});
   EXPECT_EQ(y.code, 0);
-  const std::string both = read(d / "b");
+  const std::string both = read_text(d / "b");
   EXPECT_NE(both.find("out\n"), std::string::npos) << both;
   EXPECT_NE(both.find("err\n"), std::string::npos) << both;
 }
@@ -162,7 +157,7 @@ TEST(Runner, MissingProgramExits127WithItsName) {
   const fs::path d = test::temp_dir("runner-missing");
   const plan::Exit x = plan::run_local({{"/no/such/program"}, d / "o", d / "e"});
   EXPECT_EQ(x.code, 127);
-  EXPECT_NE(read(d / "e").find("/no/such/program"), std::string::npos);
+  EXPECT_NE(read_text(d / "e").find("/no/such/program"), std::string::npos);
 }
 
 TEST(Runner, KilledPastItsLimitWithItsChildren) {
