@@ -24,6 +24,7 @@
 namespace impact::compare {
 
 using namespace text;
+using columns::cell::g4;  // four significant digits, "-" for no value: the tables' cells
 
 
 std::string markdown(const Inputs& in, const Tables& T) {
@@ -117,7 +118,6 @@ std::string markdown(const Inputs& in, const Tables& T) {
 
   o << "## Short term: peak wall pressure within h0/4 of the still-water level\n\n"
     << columns::markdown(columns::short_term, T.short_term);
-  auto g4 = [](const std::optional<double>& v) { return columns::cell::g4(v); };
   o << "\nAbsolute = gauge + [fluid] p_atm = " << num(s.fluid.p_atm) << " Pa. "
     << (s.physics.pressure_floor ? "Cavitation floor on: no water pressure below p_vapour - p_atm = " +
                                        num(s.fluid.p_vapour - s.fluid.p_atm) + " Pa gauge.\n\n"
@@ -202,7 +202,6 @@ std::string long_term_markdown(const Inputs& in, const Tables& T) {
   const scene::Scene& s = in.scene;
   const auto& G = s.geometry;
   std::ostringstream o;
-  auto g4 = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? str("{:.4g}", *v) : "-"; };
   o << "# " << s.name << ": tables\n\n";
   const bool tank = G.tank();
   o << "Scene file `" << in.scene_file << "`: ";
