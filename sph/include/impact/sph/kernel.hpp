@@ -70,7 +70,7 @@ class Kernel {
   /// F(r) with 1 / r given (the pair loop has it): no division; in the
   /// pair pass's precision T (types.hpp, PairReal).
   template <class T>
-  [[nodiscard]] T F(T r, T inv_r) const noexcept {
+  [[nodiscard, gnu::always_inline]] T F(T r, T inv_r) const noexcept {  // inlined: the pair batches vectorise
     const T q = r * static_cast<T>(inv_h_);
     const T s = static_cast<T>(sigma_ * inv_h_ * inv_h_);
     if (shape_ == KernelShape::wendland_c2) {

@@ -88,6 +88,12 @@ struct MirrorWall {
   }
 };
 
+/// Whether a term acts on pairs of a fluid and a boundary particle alone
+/// (`LennardJones`): such a term is left out of the batches, which hold
+/// pairs of two fluid or two boundary particles only.
+template <class T>
+inline constexpr bool acts_on_wall_pairs_only = requires { requires T::wall_pairs_only; };
+
 /// \brief The visitor of a pair loop (`CellList::for_each_pair`,
 ///        `PairList::for_each_pair`) that sums the terms `Terms...` of every
 ///        pair into `Rates` (zeroed beforehand), and with `Shift` =
@@ -96,9 +102,23 @@ struct MirrorWall {
 /// Pairs of two boundary particles (which the solver's pair list leaves out
 /// when boundary densities do not evolve) add to the boundary's density rate
 /// only; coincident particles (r = 0) have no direction and are skipped.
+///
+/// The pairs of a particle are gathered into batches held as structures of
+/// arrays (the neighbours' sides copied in), and the terms of a batch are
+/// evaluated in one loop that the compiler vectorises; the sums are then
+/// added in the pairs' order, so that every rate is the sum a pair-by-pair
+/// visit makes, to the bit. A pair of a fluid and a boundary particle, where
+/// the Riemann wall gives the wall a state of its own or a wall-only term
+/// acts, is visited on its own, in its place in that order.
 template <class Wall, class Shift, class... Terms>
 class RatesVisitor {
+  static constexpr bool kWallPairsApart = Wall::mirrors || (acts_on_wall_pairs_only<Terms> || ...);
+  static constexpr bool kShiftSums = !std::is_same_v<Shift, NoShiftSums>;
+
  public:
+  /// Pairs per batch: about the pairs of one particle at h = 2 d0.
+  static constexpr int kBatch = 32;
+
   /// `r2min[i]` receives the squared distance from particle i to the nearest
   /// particle among the pairs visited from i (for the checks); `wall` says
   /// how a fluid particle sees a boundary particle.
@@ -112,6 +132,24 @@ class RatesVisitor {
     requires std::is_same_v<Wall, SharedWall>
       : RatesVisitor(SharedWall{}, sides, kind, W, out, r2min, shift, terms...) {}
 
+  /// The pairs of a batch: the neighbour, r_ab, and the neighbour's side, one array per field.
+  struct Batch {
+    int n = 0;
+    alignas(64) std::int32_t j[kBatch];
+    alignas(64) Real rx[kBatch];
+    alignas(64) Real ry[kBatch];
+    alignas(64) Real r2[kBatch];
+    alignas(64) PairReal u[kBatch];
+    alignas(64) PairReal v[kBatch];
+    alignas(64) PairReal log_rho[kBatch];
+    alignas(64) PairReal rho[kBatch];
+    alignas(64) PairReal inv_rho[kBatch];
+    alignas(64) PairReal mass[kBatch];
+    alignas(64) PairReal vol[kBatch];
+    alignas(64) PairReal prr[kBatch];
+    alignas(64) bool fluid[kBatch];
+  };
+
   struct Acc {
     PairSide a;
     bool fluid;
@@ -119,32 +157,50 @@ class RatesVisitor {
     Real r2min;
     typename Shift::Acc shift;
     std::int32_t i;
+    Batch batch;
   };
 
   [[nodiscard]] Acc begin(std::int32_t i) const noexcept {
-    return {sides_[i], is_water(kind_[i]), {}, std::numeric_limits<Real>::infinity(), {}, i};
+    Acc acc;
+    acc.a = sides_[i];
+    acc.fluid = is_water(kind_[i]);
+    acc.r2min = std::numeric_limits<Real>::infinity();
+    acc.shift = {};
+    acc.i = i;
+    return acc;
   }
 
   void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
     if (r2 == 0.) return;
     const bool b_fluid = is_water(kind_[j]);
-    if constexpr (Wall::mirrors) {
+    if constexpr (kWallPairsApart) {
       if (acc.fluid != b_fluid) {
-        // one side is the wall: it takes the state the water side sees (r = x_a - x_b)
-        if (acc.fluid) {
-          const PairSide bw = wall_.seen_by(acc.a, sides_[j], j, ry);
-          visit(acc, acc.a, bw, b_fluid, j, rx, ry, r2);
-        } else {
-          const PairSide aw = wall_.seen_by(sides_[j], acc.a, acc.i, -ry);
-          visit(acc, aw, sides_[j], b_fluid, j, rx, ry, r2);
-        }
+        flush(acc);  // the pairs before this one first: the sums keep the pairs' order
+        wall_pair(acc, j, b_fluid, rx, ry, r2);
         return;
       }
     }
-    visit(acc, acc.a, sides_[j], b_fluid, j, rx, ry, r2);
+    Batch& B = acc.batch;
+    const int k = B.n;
+    const PairSide& b = sides_[j];
+    B.j[k] = j;
+    B.rx[k] = rx;
+    B.ry[k] = ry;
+    B.r2[k] = r2;
+    B.u[k] = b.u;
+    B.v[k] = b.v;
+    B.log_rho[k] = b.log_rho;
+    B.rho[k] = b.rho;
+    B.inv_rho[k] = b.inv_rho;
+    B.mass[k] = b.mass;
+    B.vol[k] = b.vol;
+    B.prr[k] = b.prr;
+    B.fluid[k] = b_fluid;
+    if (++B.n == kBatch) flush(acc);
   }
 
-  void end(std::int32_t i, const Acc& acc) const noexcept {
+  void end(std::int32_t i, Acc& acc) const noexcept {
+    flush(acc);
     Rate& o = out_[i];
     o.dlr += acc.sum.dlr;
     o.ax += acc.sum.ax;
@@ -155,8 +211,25 @@ class RatesVisitor {
   }
 
  private:
-  void visit(Acc& acc, const PairSide& a, const PairSide& b, bool b_fluid, std::int32_t j, Real rx, Real ry,
-             Real r2) const noexcept {
+  /// A pair of a fluid and a boundary particle, visited on its own: with the
+  /// Riemann wall the wall takes the state the water side sees (r = x_a - x_b).
+  void wall_pair(Acc& acc, std::int32_t j, bool b_fluid, Real rx, Real ry, Real r2) const noexcept {
+    if constexpr (Wall::mirrors) {
+      if (acc.fluid) {
+        const PairSide bw = wall_.seen_by(acc.a, sides_[j], j, ry);
+        visit(acc, acc.a, bw, b_fluid, j, rx, ry, r2);
+      } else {
+        const PairSide aw = wall_.seen_by(sides_[j], acc.a, acc.i, -ry);
+        visit(acc, aw, sides_[j], b_fluid, j, rx, ry, r2);
+      }
+    } else {
+      visit(acc, acc.a, sides_[j], b_fluid, j, rx, ry, r2);
+    }
+  }
+
+  /// The pair's geometry from r_ab and the two sides' velocities.
+  [[nodiscard, gnu::always_inline]] static PairGeom geometry(const Kernel& W, const PairSide& a, const PairSide& b, bool a_fluid,
+                                         bool b_fluid, Real rx, Real ry, Real r2) noexcept {
     using P = PairReal;
     PairGeom g;
     g.rx = static_cast<P>(rx);
@@ -164,10 +237,17 @@ class RatesVisitor {
     g.r2 = static_cast<P>(r2);
     g.r = std::sqrt(g.r2);
     g.inv_r = P(1.) / g.r;
-    g.F = W_.F(g.r, g.inv_r);
+    g.F = W.F(g.r, g.inv_r);
     g.vdotr = (a.u - b.u) * g.rx + (a.v - b.v) * g.ry;
-    g.a_fluid = acc.fluid;
+    g.a_fluid = a_fluid;
     g.b_fluid = b_fluid;
+    return g;
+  }
+
+  /// One pair with every term, its sums added at once.
+  void visit(Acc& acc, const PairSide& a, const PairSide& b, bool b_fluid, std::int32_t j, Real rx, Real ry,
+             Real r2) const noexcept {
+    const PairGeom g = geometry(W_, a, b, acc.fluid, b_fluid, rx, ry, r2);
     PairSum s;
     std::apply([&](const auto&... t) { (t(a, b, g, s), ...); }, terms_);
     const Real ca = b.mass * s.q * g.F + s.f_a;
@@ -184,6 +264,79 @@ class RatesVisitor {
     o.ay -= cb * ry;
     o.zeta = std::max(o.zeta, z);
     shift_.pair(acc.shift, j, acc.a, sides_[j], rx, ry, r2, g.r, g.F);
+  }
+
+  /// The batch's pairs: the terms over the arrays in one vectorised loop,
+  /// then the sums of both particles in the pairs' order.
+  void flush(Acc& acc) const noexcept {
+    Batch& B = acc.batch;
+    const int n = B.n;
+    if (n == 0) return;
+    B.n = 0;
+    alignas(64) Real dlr_a[kBatch], dlr_b[kBatch], ca[kBatch], cb[kBatch], zeta[kBatch];
+    [[maybe_unused]] alignas(64) PairReal r[kBatch], F[kBatch];
+    // Locals, not members: what the loop reads unconditionally is hoisted,
+    // and a branch between the kernel's shapes becomes a select.
+    const PairSide a = acc.a;
+    const bool a_fluid = acc.fluid;
+    const Kernel W = W_;
+    const auto terms = terms_;
+#pragma GCC ivdep
+    for (int k = 0; k < n; ++k) {
+      PairSide b;
+      b.u = B.u[k];
+      b.v = B.v[k];
+      b.log_rho = B.log_rho[k];
+      b.rho = B.rho[k];
+      b.inv_rho = B.inv_rho[k];
+      b.mass = B.mass[k];
+      b.vol = B.vol[k];
+      b.prr = B.prr[k];
+      const PairGeom g = geometry(W, a, b, a_fluid, B.fluid[k], B.rx[k], B.ry[k], B.r2[k]);
+      PairSum s;
+      std::apply([&](const auto&... t) { (batch_term(t, a, b, g, s), ...); }, terms);
+      ca[k] = b.mass * s.q * g.F + s.f_a;
+      cb[k] = a.mass * s.q * g.F + s.f_b;
+      dlr_a[k] = s.dlr_a;
+      dlr_b[k] = s.dlr_b;
+      zeta[k] = time_step_rate(g);
+      if constexpr (kShiftSums) {
+        r[k] = g.r;
+        F[k] = g.F;
+      }
+    }
+    // a's sums in locals (a store to out_ could otherwise alias them), the
+    // products here, as visit() forms them (fused with the sums)
+    Real dlr = acc.sum.dlr, ax = acc.sum.ax, ay = acc.sum.ay, z = acc.sum.zeta, r2min = acc.r2min;
+    typename Shift::Acc shift = acc.shift;
+    for (int k = 0; k < n; ++k) {
+      dlr += dlr_a[k];
+      ax += ca[k] * B.rx[k];
+      ay += ca[k] * B.ry[k];
+      z = std::max(z, zeta[k]);
+      r2min = std::min(r2min, B.r2[k]);
+      Rate& o = out_[B.j[k]];
+      o.dlr += dlr_b[k];
+      o.ax -= cb[k] * B.rx[k];
+      o.ay -= cb[k] * B.ry[k];
+      o.zeta = std::max(o.zeta, zeta[k]);
+      if constexpr (kShiftSums) {
+        shift_.pair(shift, B.j[k], a, sides_[B.j[k]], B.rx[k], B.ry[k], B.r2[k], r[k], F[k]);
+      }
+    }
+    acc.sum.dlr = dlr;
+    acc.sum.ax = ax;
+    acc.sum.ay = ay;
+    acc.sum.zeta = z;
+    acc.r2min = r2min;
+    acc.shift = shift;
+  }
+
+  /// A term of a batch's pair: every term but the wall-only ones, which
+  /// have only pairs visited on their own to act on.
+  template <class T>
+  static void batch_term(const T& t, const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) noexcept {
+    if constexpr (!acts_on_wall_pairs_only<T>) t(a, b, g, s);
   }
 
   Wall wall_;

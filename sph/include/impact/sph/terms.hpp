@@ -155,6 +155,8 @@ struct RiemannContinuity {
 ///        f = D ((d0 / r)^p1 - (d0 / r)^p2) r_fb / r^2 (the paper prints a unit
 ///        vector, which is not dimensionally an acceleration).
 struct LennardJones {
+  /// Acts on a fluid and a boundary particle only (`RatesVisitor` visits such pairs on their own).
+  static constexpr bool wall_pairs_only = true;
   PairReal D;    ///< [m2/s2]
   PairReal d0;   ///< [m]
   int p1, p2;
