@@ -148,29 +148,35 @@ bool Solver::stale_after(Real dt) const {
   return stale != 0;
 }
 
+void Solver::set_side(std::ptrdiff_t i) {
+  using P = PairReal;  // the pair pass's precision
+  const Real r = P_.rho[i], inv = 1. / r;
+  sides_[i] = {static_cast<P>(P_.u[i]),    static_cast<P>(P_.v[i]),    static_cast<P>(P_.log_rho[i]),
+               static_cast<P>(r),          static_cast<P>(inv),        static_cast<P>(P_.mass[i]),
+               static_cast<P>(P_.mass[i] * inv), static_cast<P>(P_.p[i] * inv * inv)};
+}
+
+void Solver::refresh_particle(std::ptrdiff_t i) {
+  if (evolves(P_.kind[i])) {
+    P_.rho[i] = std::exp(P_.log_rho[i]);
+    P_.p[i] = std::max(eos_.pressure(P_.rho[i]), p_floor_);  // eq. (4), floored
+  }
+  // Adami's wall state (also kept with the Riemann wall, for the probes) comes from refresh_wall()
+  if (boundary_evolves_ || is_water(P_.kind[i])) set_side(i);
+}
+
+void Solver::refresh_wall() {
+  if (boundary_evolves_) return;
+  // The wall's state follows the fluid's just computed.
+  wall_.update(P_, W_, eos_, g_, p_floor_, threads_);
+  for (const std::int32_t w : wall_.walls()) set_side(w);
+}
+
 void Solver::refresh_state() {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-  const bool adami = !boundary_evolves_;  // Adami's wall state (also kept with the Riemann wall, for the probes)
-  auto side = [this](std::ptrdiff_t i) {
-    using P = PairReal;  // the pair pass's precision
-    const Real r = P_.rho[i], inv = 1. / r;
-    sides_[i] = {static_cast<P>(P_.u[i]),    static_cast<P>(P_.v[i]),    static_cast<P>(P_.log_rho[i]),
-                 static_cast<P>(r),          static_cast<P>(inv),        static_cast<P>(P_.mass[i]),
-                 static_cast<P>(P_.mass[i] * inv), static_cast<P>(P_.p[i] * inv * inv)};
-  };
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (evolves(P_.kind[i])) {
-      P_.rho[i] = std::exp(P_.log_rho[i]);
-      P_.p[i] = std::max(eos_.pressure(P_.rho[i]), p_floor_);  // eq. (4), floored
-    }
-    if (!adami || is_water(P_.kind[i])) side(i);
-  }
-  if (adami) {
-    // The wall's state follows the fluid's just computed.
-    wall_.update(P_, W_, eos_, g_, p_floor_, threads_);
-    for (const std::int32_t w : wall_.walls()) side(w);
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i) refresh_particle(i);
+  refresh_wall();
 }
 
 /// One pass over the pairs with continuity (2a) and pressure (2b) always,
@@ -322,8 +328,9 @@ void Solver::shift(Real dt) {
     P_.log_rho[i] += std::log1p(drho / P_.rho[i]);
     P_.x[i] += dx;
     P_.y[i] = opt_.periodic.y ? opt_.periodic.wrap_once(P_.y[i] + dy) : P_.y[i] + dy;
+    refresh_particle(i);  // the others' state is as the corrector left it
   }
-  refresh_state();  // the wall's state and the pair sides at the new positions
+  refresh_wall();  // the wall's state at the new positions
 }
 
 Real Solver::step(Real t_target) {

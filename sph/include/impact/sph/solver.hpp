@@ -117,6 +117,9 @@ class Solver {
   using PairPass = std::uint64_t (Solver::*)(Rates&);
 
   void refresh_state();  // rho, p (eq. 4), 1/rho, V, p/rho^2 from log rho; the wall (Adami)
+  void refresh_particle(std::ptrdiff_t i);  // the same for one particle
+  void refresh_wall();    // the wall's state (Adami) and pair sides
+  void set_side(std::ptrdiff_t i);          // particle i's pair side from its state
   void rebuild();         // cell list, arrays in cell order, pair list
   void remove_escaped();  // [checks] escape = "remove"
   void check() const;     // the [checks] of the state; throws Blowup
