@@ -9,6 +9,10 @@ gtest_discover_tests(test_scene PROPERTIES LABELS unit)
 add_executable(test_plan test_plan.cpp)
 target_link_libraries(test_plan PRIVATE impact::plan impact::h5 GTest::gtest_main impact::warnings)
 gtest_discover_tests(test_plan PROPERTIES LABELS unit)
+# its own process: a failing job's stop (plan::interrupt) stays in it
+add_executable(test_pool test_pool.cpp)
+target_link_libraries(test_pool PRIVATE impact::plan GTest::gtest_main impact::warnings)
+gtest_discover_tests(test_pool PROPERTIES LABELS unit)
 
 add_executable(test_sph_core test_kernel.cpp test_cell_list.cpp test_eos.cpp)
 target_link_libraries(test_sph_core PRIVATE impact::sph GTest::gtest_main impact::warnings)

@@ -1,11 +1,14 @@
 /// \file conduct_main.cpp
-/// \brief `conduct SCENE --out DIR --root ROOT --build BUILD [--quick] [--np N] [--rerun] [--sph-only]
+/// \brief `conduct SCENE... --out DIR --root ROOT --build BUILD [--quick] [--np N] [--rerun] [--sph-only]
 ///        [--launcher local|slurm] [--slurm-arg ARG]... [--since EPOCH]`:
-///        the main job's work on one scene. It runs the SPH and the OpenFOAM
-///        case (and, for a run that reaches the short term, each again with
-///        v0 x 1.01), keeps a run whose complete output was made from the
-///        same scene text and overrides, then writes the scene's tables and
-///        figures with compare. `./Allrun` calls it once per scene.
+///        the main job's work on its scenes. For each scene it runs the SPH
+///        and the OpenFOAM case (and, for a run that reaches the short term,
+///        each again with v0 x 1.01), keeps a run whose complete output was
+///        made from the same scene text and overrides, then writes the
+///        scene's tables and figures with compare. The runs and tables of
+///        every scene are jobs of one pool on the machine's cores
+///        (impact/plan/pool.hpp), so a scene's runs start while the
+///        previous scene's last run ends. `./Allrun` calls it once.
 ///        Exit codes: impact/scene/exit_codes.hpp.
 #include <fmt/format.h>
 #include <sched.h>
@@ -17,12 +20,15 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "impact/plan/pool.hpp"
 #include "impact/plan/run.hpp"
 #include "impact/plan/runner.hpp"
 #include "impact/scene/exit_codes.hpp"
@@ -74,7 +80,8 @@ void must_run(const plan::Launch& l, const std::string& name, const fs::path& lo
 }
 
 struct Options {
-  fs::path scene, out, root, build;
+  std::vector<fs::path> scenes;
+  fs::path out, root, build;
   bool quick = false, rerun = false, sph_only = false;
   int np = 0;               ///< OpenFOAM ranks; 0: by the mesh (schedule)
   plan::Launcher launcher;  ///< where the solvers run (compare runs here)
@@ -85,39 +92,6 @@ int cores() {
   CPU_ZERO(&set);
   return ::sched_getaffinity(0, sizeof set, &set) == 0 ? std::max(1, CPU_COUNT(&set))
                                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-/// The scene's schedule on the cores this process may use: the OpenFOAM
-/// case's square cells decide its ranks unless --np says.
-plan::Schedule schedule(const scene::Scene& s, const Options& o) {
-  // the square cells (an incompressible case's graded rows above them are few)
-  const double cells = (s.geometry.L / s.foam.cell) * (std::min(s.geometry.height, s.foam_square_top()) / s.foam.cell);
-  return plan::schedule(cells, o.np, o.sph_only, cores());
-}
-
-/// Runs `beside` on a thread of its own while `here` runs on this one, and
-/// rethrows a failure of either once both have ended (this one's first).
-/// With `stop_other`, a failure stops the other's run (plan::interrupt).
-template <class Beside, class Here>
-void side_by_side(const Beside& beside, const Here& here, bool stop_other) {
-  std::exception_ptr failed;
-  {
-    std::jthread t([&] {
-      try {
-        beside();
-      } catch (...) {
-        failed = std::current_exception();
-        if (stop_other) plan::interrupt();
-      }
-    });
-    try {
-      here();
-    } catch (...) {
-      if (stop_other) plan::interrupt();
-      throw;
-    }
-  }
-  if (failed) std::rethrow_exception(failed);
 }
 
 /// One solver run of the scene: kept when up to date, made otherwise.
@@ -142,100 +116,144 @@ void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options&
   plan::write_stamp(r, st);
 }
 
-int conduct(const Options& o) {
-  const std::string name = o.scene.stem().string();
-  const scene::Scene as_written = scene::load(o.scene, {}, name);
-  const std::vector<std::string> sets = o.quick ? as_written.quick_overrides() : std::vector<std::string>{};
-  const scene::Scene s = o.quick ? scene::load(o.scene, sets, name) : as_written;
-  if (!o.sph_only)
-    if (const std::string why = s.foam_refusal(); !why.empty()) throw scene::SceneError(why + " (--sph-only runs the SPH alone)");
-  const fs::path dir = o.out / name;
-  fs::create_directories(dir);
-  const plan::Schedule sc = schedule(s, o);
-  const plan::Tools tools{o.build / "sph" / "sph", o.root / "foam_case" / "Allrun", sc.np};
-  const bool repro = s.reaches_short_term();
-  std::vector<std::string> repro_sets = sets;
-  repro_sets.push_back(s.repro_override());
+/// One scene's work: its runs, then its tables and figures, as jobs of the
+/// pool; what the runs made, for the tables and the summary.
+class SceneWork {
+ public:
+  SceneWork(const fs::path& scene, const Options& o, int cores)
+      : o_(o), scene_(scene), name_(scene.stem().string()) {
+    const scene::Scene as_written = scene::load(scene, {}, name_);
+    sets_ = o.quick ? as_written.quick_overrides() : std::vector<std::string>{};
+    s_ = o.quick ? scene::load(scene, sets_, name_) : as_written;
+    if (!o.sph_only)
+      if (const std::string why = s_.foam_refusal(); !why.empty())
+        throw scene::SceneError(name_ + ": " + why + " (--sph-only runs the SPH alone)");
+    dir_ = o.out / name_;
+    // the square cells (an incompressible case's graded rows above them are few)
+    const double cells =
+        (s_.geometry.L / s_.foam.cell) * (std::min(s_.geometry.height, s_.foam_square_top()) / s_.foam.cell);
+    sc_ = plan::schedule(cells, o.np, o.sph_only, cores);
+    tools_ = {o.build / "sph" / "sph", o.root / "foam_case" / "Allrun", sc_.np};
+    cores_ = cores;
+    repro_ = s_.reaches_short_term();
+    repro_sets_ = sets_;
+    repro_sets_.push_back(s_.repro_override());
+  }
 
-  std::vector<std::string> compare_args;
-  std::vector<std::string> summary;
-  const auto sph = [&](const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
-    const fs::path d = dir / sub;
+  /// Appends the scene's jobs: the OpenFOAM runs and the SPH runs (each
+  /// with v0 x 1.01 where the scene reaches the short term), then the
+  /// tables and figures once they have ended.
+  void add_jobs(std::vector<plan::Job>& jobs) {
+    std::vector<std::size_t> runs;
+    const auto add = [&](int cores, std::function<void()> work) {
+      runs.push_back(jobs.size());
+      jobs.push_back({cores, {}, std::move(work)});
+    };
+    fs::create_directories(dir_);
+    const int sph_cores = sc_.side_by_side ? sc_.sph_threads : cores_;
+    if (!o_.sph_only) add(sc_.np, [this] { c_ = foam("foam", sets_, "OpenFOAM run"); });
+    add(sph_cores, [this] { h5_ = sph("sph", sets_, "SPH run"); });
+    if (repro_) {
+      if (!o_.sph_only)
+        add(sc_.np, [this] { c_repro_ = foam("foam-repro", repro_sets_, "OpenFOAM run with v0 x 1.01"); });
+      add(sph_cores, [this] { h5_repro_ = sph("sph-repro", repro_sets_, "SPH run with v0 x 1.01"); });
+    }
+    // the tables and figures, and a paper scene's SPH metrics, one core each
+    jobs.push_back({1, runs, [this] { tables(); }});
+    if (s_.regime() == scene::Regime::acoustic) jobs.push_back({1, runs, [this] { metrics(); }});
+  }
+
+  /// The summary lines: each solver's CT.
+  [[nodiscard]] std::vector<std::string> summary() const {
+    std::vector<std::string> out;
+    const std::string ct = first_line(dir_ / "sph" / "summary.txt", "CT");
+    out.push_back(fmt::format("{:<22} SPH       {}", name_, ct.empty() ? "(CT in the run file)" : ct));
+    if (!o_.sph_only) out.push_back(fmt::format("{:<22} OpenFOAM  {}", name_, first_line(c_ / "COMPLETE", "")));
+    return out;
+  }
+
+ private:
+  fs::path sph(const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
+    const fs::path d = dir_ / sub;
     fs::create_directories(d);
-    plan::RunSpec r{plan::Solver::sph, o.scene, with, d, d / (name + ".h5")};
-    r.threads = sc.sph_threads;
-    solver_run(r, tools, o, name,
-               sc.side_by_side ? fmt::format("{} ({} thread(s), beside the OpenFOAM runs)", label, sc.sph_threads) : label,
+    plan::RunSpec r{plan::Solver::sph, scene_, with, d, d / (name_ + ".h5")};
+    r.threads = sc_.sph_threads;
+    solver_run(r, tools_, o_, name_,
+               sc_.side_by_side ? fmt::format("{} ({} thread(s), beside an OpenFOAM run)", label, sc_.sph_threads)
+                                : label,
                d / "summary.txt", d / "log.sph");
     return r.output;
-  };
-  const auto foam = [&](const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
-    const fs::path d = dir / sub;
-    const plan::RunSpec r{plan::Solver::foam, o.scene, with, d, d};
-    const fs::path log = dir / (sub + ".log");
-    solver_run(r, tools, o, name, label, log, log);
-    return d;
-  };
-  // Each solver's runs in turn; the two solvers side by side where the schedule says.
-  fs::path h5, h5_repro, c, c_repro;
-  const auto sph_runs = [&] {
-    h5 = sph("sph", sets, "SPH run");
-    if (repro) h5_repro = sph("sph-repro", repro_sets, "SPH run with v0 x 1.01");
-  };
-  const auto foam_runs = [&] {
-    c = foam("foam", sets, "OpenFOAM run");
-    if (repro) c_repro = foam("foam-repro", repro_sets, "OpenFOAM run with v0 x 1.01");
-  };
-  if (sc.side_by_side) {
-    side_by_side(foam_runs, sph_runs, true);  // one failed run stops the job's other
-  } else {
-    sph_runs();
-    if (!o.sph_only) foam_runs();
-  }
-  {
-    const std::string ct = first_line(dir / "sph" / "summary.txt", "CT");
-    summary.push_back(fmt::format("{:<22} SPH       {}", name, ct.empty() ? "(CT in the run file)" : ct));
-  }
-  compare_args.insert(compare_args.end(), {"--sph", h5.string()});
-  if (repro) compare_args.insert(compare_args.end(), {"--sph-repro", h5_repro.string()});
-  if (!o.sph_only) {
-    summary.push_back(fmt::format("{:<22} OpenFOAM  {}", name, first_line(c / "COMPLETE", "")));
-    compare_args.insert(compare_args.end(), {"--foam", c.string()});
-    if (repro) compare_args.insert(compare_args.end(), {"--foam-repro", c_repro.string()});
   }
 
-  stage(name + ": tables and figures");
-  const fs::path compare = o.build / "compare" / "compare";
-  std::vector<std::string> with_sets;
-  for (const auto& x : sets) with_sets.insert(with_sets.end(), {"--set", x});
-  std::vector<std::string> report{compare.string(), "report", o.scene.string()};
-  report.insert(report.end(), with_sets.begin(), with_sets.end());
-  report.insert(report.end(), compare_args.begin(), compare_args.end());
-  report.insert(report.end(), {"--data", (o.root / "data").string(), "--out", dir.string()});
-  const fs::path log = dir / "log.compare";
-  if (s.regime() == scene::Regime::acoustic) {
-    // the SPH run's metrics beside the tables: each takes one core
-    std::vector<std::string> metrics{compare.string(), "metrics", o.scene.string()};
-    metrics.insert(metrics.end(), with_sets.begin(), with_sets.end());
-    metrics.insert(metrics.end(), {"--sph", h5.string()});
-    const fs::path mlog = dir / "log.metrics";
-    side_by_side([&] { must_run({metrics, dir / "sph_metrics.txt", mlog}, name + ": compare metrics", mlog); },
-                 [&] { must_run({report, log, log}, name + ": compare", log); }, false);
-  } else {
-    must_run({report, log, log}, name + ": compare", log);
+  fs::path foam(const std::string& sub, const std::vector<std::string>& with, const std::string& label) {
+    const fs::path d = dir_ / sub;
+    const plan::RunSpec r{plan::Solver::foam, scene_, with, d, d};
+    const fs::path log = dir_ / (sub + ".log");
+    solver_run(r, tools_, o_, name_, label, log, log);
+    return d;
   }
-  for (const auto& l : summary) std::printf("%s\n", l.c_str());
+
+  /// compare's arguments for the scene with the overrides, and the runs.
+  [[nodiscard]] std::vector<std::string> compare(const std::string& what, bool every_run) const {
+    std::vector<std::string> argv{(o_.build / "compare" / "compare").string(), what, scene_.string()};
+    for (const auto& x : sets_) argv.insert(argv.end(), {"--set", x});
+    argv.insert(argv.end(), {"--sph", h5_.string()});
+    if (!every_run) return argv;
+    if (repro_) argv.insert(argv.end(), {"--sph-repro", h5_repro_.string()});
+    if (!o_.sph_only) {
+      argv.insert(argv.end(), {"--foam", c_.string()});
+      if (repro_) argv.insert(argv.end(), {"--foam-repro", c_repro_.string()});
+    }
+    return argv;
+  }
+
+  void tables() {
+    stage(name_ + ": tables and figures");
+    std::vector<std::string> report = compare("report", true);
+    report.insert(report.end(), {"--data", (o_.root / "data").string(), "--out", dir_.string()});
+    const fs::path log = dir_ / "log.compare";
+    must_run({report, log, log}, name_ + ": compare", log);
+  }
+
+  void metrics() {
+    const fs::path log = dir_ / "log.metrics";
+    must_run({compare("metrics", false), dir_ / "sph_metrics.txt", log}, name_ + ": compare metrics", log);
+  }
+
+  const Options& o_;
+  fs::path scene_;
+  std::string name_;
+  scene::Scene s_;
+  std::vector<std::string> sets_, repro_sets_;
+  fs::path dir_;
+  plan::Schedule sc_;
+  plan::Tools tools_;
+  int cores_ = 1;
+  bool repro_ = false;
+  fs::path h5_, h5_repro_, c_, c_repro_;  // what the runs made
+};
+
+int conduct(const Options& o) {
+  const int n = cores();
+  // every scene read and checked before anything runs
+  std::vector<std::unique_ptr<SceneWork>> work;
+  for (const fs::path& scene : o.scenes) work.push_back(std::make_unique<SceneWork>(scene, o, n));
+  std::vector<plan::Job> jobs;
+  for (auto& w : work) w->add_jobs(jobs);
+  plan::run_pool(jobs, n);
+  for (const auto& w : work)
+    for (const auto& l : w->summary()) std::printf("%s\n", l.c_str());
   return kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The main job's work on one scene: both solvers' runs, kept when up to date, then the tables.",
+  CLI::App app{"The main job's work on its scenes: both solvers' runs, kept when up to date, then the tables.",
                "conduct"};
   Options o;
   long since = 0;
-  app.add_option("SCENE", o.scene, "The scene file (TOML)")->required()->check(CLI::ExistingFile);
+  app.add_option("SCENE", o.scenes, "The scene files (TOML)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o.out, "Results folder: the scene's runs and tables go to DIR/<scene>/")->required();
   app.add_option("--root", o.root, "The suite's source folder (foam_case/, data/)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--build", o.build, "The build folder (sph/sph, compare/compare)")->required()->check(CLI::ExistingDirectory);
