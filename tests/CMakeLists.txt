@@ -75,6 +75,11 @@ add_test(NAME study_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:study> -DSRC=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.cmake)
 set_tests_properties(study_cli_bad_input PROPERTIES LABELS unit)
+# conduct (the main job's work on its scenes) on bad input.
+add_test(NAME conduct_cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -DCONDUCT=$<TARGET_FILE:conduct> -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/conduct_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/conduct_cli.cmake)
+set_tests_properties(conduct_cli_bad_input PROPERTIES LABELS unit)
 add_subdirectory(foam)
 add_subdirectory(compare)
 add_subdirectory(regression)
