@@ -299,16 +299,12 @@ void Solver::shift(Real dt) {
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!shifted(i)) continue;
-      ShiftSum sum;
-      const PairSide& a = sides_[static_cast<std::size_t>(i)];
+      ParticleShifting::Gatherer g(shifting_, W_, sides_.data(), sides_[static_cast<std::size_t>(i)]);
       cells_.for_each_near(P_.x[i], P_.y[i], support, static_cast<std::int32_t>(i), P_.x, P_.y,
                            [&](std::int32_t j, Real rx, Real ry, Real r2) {
-                             if (r2 == 0.) return;
-                             const Real r = std::sqrt(r2);
-                             shifting_.gather(a, sides_[static_cast<std::size_t>(j)], rx, ry, r2, W_.W(r),
-                                              W_.F(r, 1. / r), sum);
+                             if (r2 != 0.) g.add(j, rx, ry, r2);
                            });
-      shift_sums_[static_cast<std::size_t>(i)] = sum;
+      shift_sums_[static_cast<std::size_t>(i)] = g.sum();
     }
   } else {
     // The sums come from the corrector's rate pass (the predicted state).

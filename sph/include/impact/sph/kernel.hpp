@@ -35,20 +35,18 @@ class Kernel {
   [[nodiscard]] Real support() const noexcept { return 2. * h_; }
   [[nodiscard]] KernelShape shape() const noexcept { return shape_; }
 
-  /// W(r).
-  [[nodiscard]] Real W(Real r) const noexcept {
+  /// W(r), zero from 2h on; written with selects, not branches, so that
+  /// batches of it vectorise.
+  [[nodiscard, gnu::always_inline]] Real W(Real r) const noexcept {
     const Real q = r * inv_h_;
     if (shape_ == KernelShape::wendland_c2) {
-      if (q >= 2.) return 0.;
-      const Real t = 1. - 0.5 * q, t2 = t * t;
+      const Real t = std::max(1. - 0.5 * q, 0.), t2 = t * t;
       return sigma_ * t2 * t2 * (2. * q + 1.);
     }
-    if (q < 1.) return sigma_ * (1. - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.) {
-      const Real t = 2. - q;
-      return sigma_ * 0.25 * t * t * t;
-    }
-    return 0.;
+    const Real t = std::max(2. - q, 0.);
+    const Real inner = sigma_ * (1. - 1.5 * q * q + 0.75 * q * q * q);
+    const Real outer = sigma_ * 0.25 * t * t * t;
+    return q < 1. ? inner : outer;
   }
 
   /// dW/dr.

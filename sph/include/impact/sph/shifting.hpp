@@ -91,6 +91,55 @@ struct ParticleShifting {
     accumulate(sa, b.vol, weights(W, F), F, b.rho - a.rho, rx, ry, r2);
   }
 
+  /// \brief The sums of one particle gathered from its neighbours in
+  ///        batches: the kernel's W and F of a batch in one loop the
+  ///        compiler vectorises, then added in the neighbours' order, as
+  ///        `gather` adds them one at a time.
+  class Gatherer {
+   public:
+    static constexpr int kBatch = 32;
+    Gatherer(const ParticleShifting& term, const Kernel& W, const PairSide* sides, const PairSide& a) noexcept
+        : term_(term), W_(W), sides_(sides), a_(a) {}
+    /// Neighbour j at r = x_a - x_j (r2 > 0).
+    void add(std::int32_t j, Real rx, Real ry, Real r2) noexcept {
+      j_[n_] = j;
+      rx_[n_] = rx;
+      ry_[n_] = ry;
+      r2_[n_] = r2;
+      if (++n_ == kBatch) flush();
+    }
+    /// The sums of every neighbour added.
+    [[nodiscard]] const ShiftSum& sum() noexcept {
+      flush();
+      return sum_;
+    }
+
+   private:
+    void flush() noexcept {
+      const Kernel W = W_;  // a local: what the loops read is hoisted
+      alignas(64) Real r[kBatch], w[kBatch], f[kBatch];
+      const int n = n_;
+      for (int k = 0; k < n; ++k) r[k] = std::sqrt(r2_[k]);
+      // the shape tested outside: each loop knows it, and vectorises
+      if (W.shape() == KernelShape::wendland_c2) {
+        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
+      } else {
+        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
+      }
+      for (int k = 0; k < n; ++k) f[k] = W.F(r[k], 1. / r[k]);
+      for (int k = 0; k < n_; ++k) term_.gather(a_, sides_[j_[k]], rx_[k], ry_[k], r2_[k], w[k], f[k], sum_);
+      n_ = 0;
+    }
+    const ParticleShifting& term_;
+    const Kernel& W_;
+    const PairSide* sides_;
+    const PairSide& a_;
+    ShiftSum sum_;
+    int n_ = 0;
+    alignas(64) std::int32_t j_[kBatch];
+    alignas(64) Real rx_[kBatch], ry_[kBatch], r2_[kBatch];
+  };
+
   /// The sums as a part of another pair visitor (`RatesVisitor`): per-particle
   /// accumulation into `out` (zeroed beforehand).
   struct Sums {
