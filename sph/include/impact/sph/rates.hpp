@@ -32,7 +32,7 @@ using Rates = std::vector<Rate>;
 /// \brief What a rate pass also sums for the particle shifting: nothing.
 struct NoShiftSums {
   struct Acc {};
-  void pair(Acc&, std::int32_t, const PairSide&, const PairSide&, Real, Real, Real, Real, Real) const noexcept {}
+  void pair(Acc&, std::int32_t, const PairSide&, const PairSide&, Real, Real, Real, Real, Real) const noexcept {}  // rx, ry, r2, W, F
   void end(std::int32_t, const Acc&) const noexcept {}
 };
 
@@ -263,7 +263,7 @@ class RatesVisitor {
     o.ax -= cb * rx;
     o.ay -= cb * ry;
     o.zeta = std::max(o.zeta, z);
-    shift_.pair(acc.shift, j, acc.a, sides_[j], rx, ry, r2, g.r, g.F);
+    if constexpr (kShiftSums) shift_.pair(acc.shift, j, acc.a, sides_[j], rx, ry, r2, W_.W(g.r), g.F);
   }
 
   /// The batch's pairs: the terms over the arrays in one vectorised loop,
@@ -305,6 +305,27 @@ class RatesVisitor {
         F[k] = g.F;
       }
     }
+    // the shifting's factors of a's sums and of j's, one array per factor
+    [[maybe_unused]] alignas(64) Real fa[5][kBatch], fb[5][kBatch];
+    if constexpr (kShiftSums) {
+      // the shifting's factors of both particles: the kernel's W (the shape
+      // tested outside each loop), the weights, then the factors
+      alignas(64) Real w[kBatch];
+      if (W.shape() == KernelShape::wendland_c2) {
+        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
+      } else {
+        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
+      }
+      const ParticleShifting term = *shift_.term;
+      for (int k = 0; k < n; ++k) {
+        const ParticleShifting::Weights kw = term.weights(w[k], F[k]);
+        const Real drho = B.rho[k] - a.rho;
+        const ParticleShifting::Factors x = ParticleShifting::factors(B.vol[k], drho, kw, B.r2[k], F[k]);
+        const ParticleShifting::Factors y = ParticleShifting::factors(a.vol, -drho, kw, B.r2[k], F[k]);
+        fa[0][k] = x.f, fa[1][k] = x.n, fa[2][k] = x.rho, fa[3][k] = x.divr, fa[4][k] = x.c;
+        fb[0][k] = y.f, fb[1][k] = y.n, fb[2][k] = y.rho, fb[3][k] = y.divr, fb[4][k] = y.c;
+      }
+    }
     // a's sums in locals (a store to out_ could otherwise alias them), the
     // products here, as visit() forms them (fused with the sums)
     Real dlr = acc.sum.dlr, ax = acc.sum.ax, ay = acc.sum.ay, z = acc.sum.zeta, r2min = acc.r2min;
@@ -321,7 +342,8 @@ class RatesVisitor {
       o.ay -= cb[k] * B.ry[k];
       o.zeta = std::max(o.zeta, zeta[k]);
       if constexpr (kShiftSums) {
-        shift_.pair(shift, B.j[k], a, sides_[B.j[k]], B.rx[k], B.ry[k], B.r2[k], r[k], F[k]);
+        shift_.pair(shift, B.j[k], {fa[0][k], fa[1][k], fa[2][k], fa[3][k], fa[4][k]},
+                    {fb[0][k], fb[1][k], fb[2][k], fb[3][k], fb[4][k]}, F[k], B.rx[k], B.ry[k]);
       }
     }
     acc.sum.dlr = dlr;

@@ -73,14 +73,31 @@ struct ParticleShifting {
   /// vanishes between coincident ones. Off: a free-surface particle stays put.
   bool surface_anticlumping = false;
 
+  /// The pair's anti-clumping weights: f = (1 + R w^4) F and, from the
+  /// neighbours closer than d0 only, c = R max(w^4 - 1, 0) F (w = W / W(d0)).
+  struct Weights {
+    Real f, c;
+  };
+  /// One neighbour's part of a particle's sums but for r from the
+  /// neighbour to the particle: the factor of r (or, for div r, of F) in
+  /// each sum. A function of the pair's scalars alone, so that a batch of
+  /// pairs computes them in one vectorised loop.
+  struct Factors {
+    Real f, n, rho, divr, c;
+  };
+  /// The factors of a neighbour of volume `vol` and density `drho` above the
+  /// particle's, with the pair's weights, |r|^2 and F.
+  [[nodiscard]] static Factors factors(Real vol, Real drho, const Weights& k, Real r2, Real F) noexcept {
+    return {vol * k.f, vol * F, vol * drho * F, vol * r2, vol * k.c};
+  }
   /// What the pair {a, b} adds to a's sums (into sa) and to b's (into sb);
   /// W, F the kernel and (dW/dr)/r at the pair's distance.
   void add(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F, ShiftSum& sa,
            ShiftSum& sb) const noexcept {
     const Weights k = weights(W, F);
     const Real drho = b.rho - a.rho;
-    accumulate(sa, b.vol, k, F, drho, rx, ry, r2);
-    accumulate(sb, a.vol, k, F, -drho, -rx, -ry, r2);  // grad_b W_ba = -r_ab F
+    accumulate(sa, factors(b.vol, drho, k, r2, F), F, rx, ry);
+    accumulate(sb, factors(a.vol, -drho, k, r2, F), F, -rx, -ry);  // grad_b W_ba = -r_ab F
   }
 
   /// What b adds to a's sums alone, as `add` adds it into sa: the sums of a
@@ -88,7 +105,7 @@ struct ParticleShifting {
   /// scope, where few particles are shifted).
   void gather(const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real W, Real F,
               ShiftSum& sa) const noexcept {
-    accumulate(sa, b.vol, weights(W, F), F, b.rho - a.rho, rx, ry, r2);
+    accumulate(sa, factors(b.vol, b.rho - a.rho, weights(W, F), r2, F), F, rx, ry);
   }
 
   /// \brief The sums of one particle gathered from its neighbours in
@@ -149,9 +166,16 @@ struct ParticleShifting {
     struct Acc {
       ShiftSum sum;
     };
-    void pair(Acc& acc, std::int32_t j, const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real r,
+    /// The pair {a, j}: w, F the kernel and (dW/dr)/r at its distance.
+    void pair(Acc& acc, std::int32_t j, const PairSide& a, const PairSide& b, Real rx, Real ry, Real r2, Real w,
               Real F) const noexcept {
-      term->add(a, b, rx, ry, r2, W->W(r), F, acc.sum, out[j]);
+      term->add(a, b, rx, ry, r2, w, F, acc.sum, out[j]);
+    }
+    /// The same with the pair's factors for a (fa) and for j (fb) formed beforehand.
+    void pair(Acc& acc, std::int32_t j, const Factors& fa, const Factors& fb, Real F, Real rx,
+              Real ry) const noexcept {
+      accumulate(acc.sum, fa, F, rx, ry);
+      accumulate(out[j], fb, F, -rx, -ry);
     }
     void end(std::int32_t i, const Acc& acc) const noexcept {
       ShiftSum& o = out[i];
@@ -182,7 +206,7 @@ struct ParticleShifting {
     void pair(Acc& acc, std::int32_t j, Real rx, Real ry, Real r2) const noexcept {
       if (r2 == 0.) return;
       const Real r = std::sqrt(r2);
-      sums_.pair(acc.acc, j, acc.a, sides_[j], rx, ry, r2, r, W_.F(r, 1. / r));
+      sums_.pair(acc.acc, j, acc.a, sides_[j], rx, ry, r2, W_.W(r), W_.F(r, 1. / r));
     }
     void end(std::int32_t i, const Acc& acc) const noexcept { sums_.end(i, acc.acc); }
 
@@ -192,30 +216,23 @@ struct ParticleShifting {
     const Kernel& W_;
   };
 
-  /// The pair's anti-clumping weights: f = (1 + R w^4) F and, from the
-  /// neighbours closer than d0 only, c = R max(w^4 - 1, 0) F (w = W / W(d0)).
-  struct Weights {
-    Real f, c;
-  };
+  /// The pair's anti-clumping weights (see Weights).
   [[nodiscard]] Weights weights(Real W, Real F) const noexcept {
     const Real w = W * inv_w_d0;
     const Real w2 = w * w;
     return {(1. + R * w2 * w2) * F, R * std::max(w2 * w2 - 1., 0.) * F};
   }
-  /// One neighbour's part of a particle's sums: its volume, the weights, the
-  /// density difference (neighbour's minus the particle's) and r from the
-  /// neighbour to the particle.
-  static void accumulate(ShiftSum& s, Real vol, const Weights& k, Real F, Real drho, Real rx, Real ry,
-                         Real r2) noexcept {
-    s.gx += vol * k.f * rx;  // grad W = r F
-    s.gy += vol * k.f * ry;
-    s.nx += vol * F * rx;
-    s.ny += vol * F * ry;
-    s.rx += vol * drho * F * rx;
-    s.ry += vol * drho * F * ry;
-    s.divr -= vol * r2 * F;
-    s.cx += vol * k.c * rx;
-    s.cy += vol * k.c * ry;
+  /// One neighbour's part of a particle's sums: its factors, F and r.
+  static void accumulate(ShiftSum& s, const Factors& f, Real F, Real rx, Real ry) noexcept {
+    s.gx += f.f * rx;  // grad W = r F
+    s.gy += f.f * ry;
+    s.nx += f.n * rx;
+    s.ny += f.n * ry;
+    s.rx += f.rho * rx;
+    s.ry += f.rho * ry;
+    s.divr -= f.divr * F;
+    s.cx += f.c * rx;
+    s.cy += f.c * ry;
   }
 
   /// Whether a particle is near a free surface by its div r alone.
