@@ -178,10 +178,10 @@ class SceneWork {
     fs::create_directories(d);
     plan::RunSpec r{plan::Solver::sph, scene_, with, d, d / (name_ + ".h5")};
     r.threads = sc_.sph_threads;
-    solver_run(r, tools_, o_, name_,
-               sc_.side_by_side ? fmt::format("{} ({} thread(s), beside an OpenFOAM run)", label, sc_.sph_threads)
-                                : label,
-               d / "summary.txt", d / "log.sph");
+    const std::string shown =
+        sc_.side_by_side ? fmt::format("{} ({} thread(s), the cores the OpenFOAM case leaves)", label, sc_.sph_threads)
+                         : label;
+    solver_run(r, tools_, o_, name_, shown, d / "summary.txt", d / "log.sph");
     return r.output;
   }
 
