@@ -1,5 +1,6 @@
 # The run plan: a run (a scene, a solver, overrides), its stamp and the
-# runner; `conduct`, the main job's work on one scene, which ./Allrun calls.
+# runner, the job pool; `conduct`, the main job's work on its scenes, which
+# ./Allrun calls once.
 add_library(impact_plan src/run.cpp src/runner.cpp src/pool.cpp)
 add_library(impact::plan ALIAS impact_plan)
 target_include_directories(impact_plan PUBLIC include)

@@ -49,6 +49,18 @@ class Kernel {
     return q < 1. ? inner : outer;
   }
 
+  /// W at n distances, w[k] = W(r[k]): the shape tested once, outside the
+  /// loop, so that the loop vectorises.
+  template <class T>
+  void W(const T* r, Real* w, int n) const noexcept {
+    const Kernel K = *this;  // a local: what the loop reads is hoisted
+    if (K.shape_ == KernelShape::wendland_c2) {
+      for (int k = 0; k < n; ++k) w[k] = K.W(r[k]);
+    } else {
+      for (int k = 0; k < n; ++k) w[k] = K.W(r[k]);
+    }
+  }
+
   /// dW/dr.
   [[nodiscard]] Real dW(Real r) const noexcept {
     const Real q = r * inv_h_;

@@ -107,7 +107,8 @@ inline constexpr bool acts_on_wall_pairs_only = requires { requires T::wall_pair
 /// arrays (the neighbours' sides copied in), and the terms of a batch are
 /// evaluated in one loop that the compiler vectorises; the sums are then
 /// added in the pairs' order, so that every rate is the sum a pair-by-pair
-/// visit makes, to the bit. A pair of a fluid and a boundary particle, where
+/// visit makes up to round-off (the vector loop may fuse multiply-adds
+/// where the scalar code does not). A pair of a fluid and a boundary particle, where
 /// the Riemann wall gives the wall a state of its own or a wall-only term
 /// acts, is visited on its own, in its place in that order.
 template <class Wall, class Shift, class... Terms>
@@ -308,14 +309,10 @@ class RatesVisitor {
     // the shifting's factors of a's sums and of j's, one array per factor
     [[maybe_unused]] alignas(64) Real fa[5][kBatch], fb[5][kBatch];
     if constexpr (kShiftSums) {
-      // the shifting's factors of both particles: the kernel's W (the shape
-      // tested outside each loop), the weights, then the factors
+      // the shifting's factors of both particles: the kernel's W, the
+      // weights, then the factors
       alignas(64) Real w[kBatch];
-      if (W.shape() == KernelShape::wendland_c2) {
-        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
-      } else {
-        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
-      }
+      W.W(r, w, n);
       const ParticleShifting term = *shift_.term;
       for (int k = 0; k < n; ++k) {
         const ParticleShifting::Weights kw = term.weights(w[k], F[k]);

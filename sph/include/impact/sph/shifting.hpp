@@ -137,14 +137,9 @@ struct ParticleShifting {
       alignas(64) Real r[kBatch], w[kBatch], f[kBatch];
       const int n = n_;
       for (int k = 0; k < n; ++k) r[k] = std::sqrt(r2_[k]);
-      // the shape tested outside: each loop knows it, and vectorises
-      if (W.shape() == KernelShape::wendland_c2) {
-        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
-      } else {
-        for (int k = 0; k < n; ++k) w[k] = W.W(r[k]);
-      }
+      W.W(r, w, n);
       for (int k = 0; k < n; ++k) f[k] = W.F(r[k], 1. / r[k]);
-      for (int k = 0; k < n_; ++k) term_.gather(a_, sides_[j_[k]], rx_[k], ry_[k], r2_[k], w[k], f[k], sum_);
+      for (int k = 0; k < n; ++k) term_.gather(a_, sides_[j_[k]], rx_[k], ry_[k], r2_[k], w[k], f[k], sum_);
       n_ = 0;
     }
     const ParticleShifting& term_;
