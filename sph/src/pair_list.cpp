@@ -1,6 +1,7 @@
 /// \file pair_list.cpp
 #include "impact/sph/pair_list.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace impact::sph {
@@ -58,6 +59,19 @@ void PairList::build(const CellList& cells, const std::vector<Real>& x, const st
   for (std::size_t i = 0; i < n; ++i) first_[i + 1] += first_[i];
   nbr_.resize(static_cast<std::size_t>(first_[n]));
   cells.for_each_pair(x.data(), y.data(), radius + skin, threads, Filler{first_.data(), nbr_.data(), fluid});
+  // Blocks of at least one column each, of about equal entries (the pass's work).
+  const int nblocks = std::max(1, std::min(ncx / 2, kBlocks));
+  block_col_.resize(static_cast<std::size_t>(nblocks) + 1);
+  block_col_[0] = 0;
+  block_col_[static_cast<std::size_t>(nblocks)] = ncx;
+  const auto entries = static_cast<double>(first_[n]);
+  for (int b = 1; b < nblocks; ++b) {
+    const auto target = static_cast<std::int64_t>(entries * b / nblocks);
+    const int last = ncx - (nblocks - b);  // a column left for each block after this one
+    int c = block_col_[static_cast<std::size_t>(b) - 1] + 1;
+    while (c < last && first_[col_start_[c]] < target) ++c;
+    block_col_[static_cast<std::size_t>(b)] = c;
+  }
   xb_ = x;
   yb_ = y;
 }

@@ -45,11 +45,15 @@ class Tait {
   }
 
  private:
-  /// x^e, by multiplication when e is a whole number up to 16 (gamma = 7).
+  /// x^e, by repeated squaring when e is a whole number up to 16 (gamma =
+  /// 7: x^4 x^2 x, three multiplications deep).
   [[nodiscard]] static Real power(Real x, Real e) noexcept {
     if (e != std::round(e) || e < 0. || e > 16.) return std::pow(x, e);
     Real y = 1.;
-    for (int k = 0; k < static_cast<int>(e); ++k) y *= x;
+    for (auto k = static_cast<unsigned>(e); k != 0; k >>= 1) {
+      if ((k & 1U) != 0) y *= x;
+      x *= x;
+    }
     return y;
   }
 

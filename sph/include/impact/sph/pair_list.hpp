@@ -47,7 +47,6 @@ class PairList {
   /// \return the number of pairs visited.
   template <class Visitor>
   std::uint64_t for_each_pair(const Real* x, const Real* y, int threads, const Visitor& v) const {
-    const int ncol = static_cast<int>(col_start_.size()) - 1;
     const bool per = per_.y;
     const Real L = per_.period();
     std::uint64_t pairs = 0;
@@ -56,15 +55,17 @@ class PairList {
       const Visitor local = v;
       // Blocks of whole columns in two colours (even blocks, then odd): a
       // block writes to its own columns and the first column of the next.
-      // Their number does not depend on the thread count, so neither does
-      // the order of any particle's sums.
-      const int nblocks = std::max(1, std::min(ncol / 2, kBlocks));
-      const int per_block = (ncol + nblocks - 1) / nblocks;
+      // Their bounds do not depend on the thread count, so neither does the
+      // order of any particle's sums. Each thread takes a contiguous run of
+      // each colour's blocks, of about equal entries: the particles whose
+      // sums it writes are then, but for the runs' ends, those that the
+      // particle loops (static schedule, in index order) give the same
+      // thread, and their cache lines stay on one core.
+      const int nblocks = static_cast<int>(block_col_.size()) - 1;
       for (int colour = 0; colour < 2; ++colour) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
         for (int b = colour; b < nblocks; b += 2) {
-          const int c0 = b * per_block, c1 = std::min(ncol, c0 + per_block);
-          if (c0 >= c1) continue;
+          const int c0 = block_col_[b], c1 = block_col_[b + 1];
           for (std::int32_t i = col_start_[c0]; i < col_start_[c1]; ++i) {
             const Real xi = x[i], yi = y[i];
             auto a = local.begin(i);
@@ -93,6 +94,7 @@ class PairList {
   Real skin_ = 0.;
   Periodicity per_;
   std::vector<std::int32_t> col_start_;  // first particle of each column of cells, and the end
+  std::vector<std::int32_t> block_col_;  // first column of each block, and the end
   std::vector<std::int64_t> first_;      // i's entries are nbr_[first_[i] .. first_[i + 1])
   std::vector<std::int32_t> nbr_;
   std::vector<Real> xb_, yb_;
