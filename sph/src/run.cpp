@@ -301,7 +301,13 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
     if (t <= t_end * (1. + 1e-12)) snaps.push_back(std::min(t, t_end));
   }
   const double dts = s.probes.interval;
-  long k_sample = 0;  // next sample index; sample k sits at k * dts
+  // Sample k is taken at the first step that ends at or after k * dts, at
+  // that step's time (the series' t): the steps keep their CFL length, and
+  // only the snapshots and the end are landed on exactly. Landing on every
+  // sample cut the paper scene's 1.15e-6 s steps to 5 per 5e-6 s interval
+  // where 4.4 do (13 % more steps), and a dam break's 7.3e-5 s steps to 2
+  // per 1e-4 s (46 % more). Two samples are thus at most dts + dt apart.
+  long k_sample = 0;  // next sample index
   std::size_t k_snap = 0;
   const auto t0 = Clock::now();
   auto last_print = t0;
@@ -348,8 +354,7 @@ RunSummary run(const scene::Scene& s, const RunOptions& opt) {
   try {
     observe();
     while (S.time() < t_end - tol) {
-      double target = std::min(t_end, static_cast<double>(k_sample) * dts);
-      if (k_snap < snaps.size()) target = std::min(target, snaps[k_snap]);
+      const double target = k_snap < snaps.size() ? std::min(t_end, snaps[k_snap]) : t_end;
       S.step(target);  // checks the state ([checks]) at every step
       observe();
       if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() >=
