@@ -265,6 +265,14 @@ TEST(Results, AFolderReadsBackIntoTheRowsItWasWrittenFrom) {
   ASSERT_EQ(res.size(), 1u);
   EXPECT_NEAR(res[0].value, 1e-4, 1e-12);
   EXPECT_TRUE(res[0].pass);
+  // A folder without an OpenFOAM run (./Allrun --sph-only): the mass target
+  // is listed as not met, with the reason, and the check goes on.
+  fs::rename(dir / "series_foam.csv", dir / "series_foam.kept");
+  const auto sph_only = compare::check_results(dir.parent_path() / "mass.toml", {compare::read_results(dir)});
+  ASSERT_EQ(sph_only.size(), 1u);
+  EXPECT_FALSE(sph_only[0].pass);
+  EXPECT_NE(sph_only[0].what.find("no OpenFOAM run"), std::string::npos) << sph_only[0].what;
+  fs::rename(dir / "series_foam.kept", dir / "series_foam.csv");
 
   // A table whose header is not its columns is refused, the file named.
   write(dir / "wall_agreement.csv", "c0,window,pair,rms_rel,peak_rel\n1400,plateau,sph-foam,0,0\n");

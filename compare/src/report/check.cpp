@@ -272,8 +272,11 @@ std::vector<CheckResult> check_folders(const Tolerances& tol, const std::vector<
           const std::string d = "mean wall pressure near the still-water level: |sph - foam| / |foam|";
           record(fmt_row(dir, "short_term.csv", d), rel(m.rbegin()->second.first, m.rbegin()->second.second), lim);
         }
+      } else if (!res.foam_series) {  // mass, of a folder without an OpenFOAM run (./Allrun --sph-only)
+        record(fmt_row(dir, "series_foam.csv", "OpenFOAM water mass: no OpenFOAM run in this folder"),
+               std::nan(""), lim);
       } else {  // mass
-        const Record& s = res.need(res.foam_series, "series_foam.csv");
+        const Record& s = *res.foam_series;
         if (s.t.size() < 2) throw ReadError(s.source + ": fewer than two rows");
         if (s.water_mass.size() != s.t.size()) throw ReadError(s.source + ": no column 'water_mass'");
         const std::string d = fmt::format("OpenFOAM water mass at t = {:g} s against its first sample: relative change",
