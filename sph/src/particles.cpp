@@ -28,10 +28,12 @@ void Particles::add(Kind k, Real px, Real py, Real pu, Real pv, Real prho, Real 
   kind.push_back(k);
 }
 
-void Particles::permute(const std::vector<std::int32_t>& order, Particles& scratch) {
+void Particles::permute(const std::vector<std::int32_t>& order, Particles& scratch, int threads) {
+  const auto m = static_cast<std::ptrdiff_t>(order.size());
   auto apply = [&](auto& a, auto& tmp) {
     tmp.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::ptrdiff_t k = 0; k < m; ++k) tmp[k] = a[order[k]];
     a.swap(tmp);
   };
   apply(x, scratch.x);

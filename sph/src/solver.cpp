@@ -116,7 +116,7 @@ void Solver::rebuild() {
   if (scene_.physics.shifting && scene_.sph.shifting_scope == scene::ShiftingScope::all) near_surface_.resize(n);
   const Real skin = opt_.skin_over_h * W_.h();
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
-  P_.permute(cells_.sorted(), scratch_);
+  P_.permute(cells_.sorted(), scratch_, threads_);
   // The arrays now follow the cell order: rebuild so that sorted() is the identity.
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
   // Two boundary particles give each other nothing that is used unless
@@ -169,7 +169,10 @@ void Solver::refresh_wall() {
   if (boundary_evolves_) return;
   // The wall's state follows the fluid's just computed.
   wall_.update(P_, W_, eos_, g_, p_floor_, threads_);
-  for (const std::int32_t w : wall_.walls()) set_side(w);
+  const auto& walls = wall_.walls();
+  const auto nw = static_cast<std::ptrdiff_t>(walls.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t k = 0; k < nw; ++k) set_side(walls[static_cast<std::size_t>(k)]);
 }
 
 void Solver::refresh_state() {
@@ -278,7 +281,7 @@ void Solver::remove_escaped() {
     removed_energy_ += m * (0.5 * (P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]) + g_ * P_.y[i] +
                             eos_.specific_energy(P_.rho[i]));
   }
-  P_.permute(keep, scratch_);
+  P_.permute(keep, scratch_, threads_);
   removed_ += static_cast<long>(out.size());
   rebuild();
   refresh_state();

@@ -35,8 +35,8 @@ struct Particles {
   [[nodiscard]] std::size_t count(Kind k) const noexcept;
   /// Reorder every array so that particle k becomes order[k] (a shorter
   /// `order` drops the particles it leaves out); `scratch` is reused storage
-  /// (no allocation once it has the size).
-  void permute(const std::vector<std::int32_t>& order, Particles& scratch);
+  /// (no allocation once it has the size); on `threads` OpenMP threads.
+  void permute(const std::vector<std::int32_t>& order, Particles& scratch, int threads = 1);
   [[nodiscard]] std::size_t count_fluid() const noexcept { return count(Kind::fluid); }
   [[nodiscard]] std::size_t count_boundary() const noexcept { return size() - count_fluid(); }
 };
