@@ -84,8 +84,9 @@ CaseNumbers case_numbers(const scene::Scene& s, const SettingsOptions& opt) {
   // 4 kB (interFoam fewer).
   auto check_memory = [&] { scene::require_memory(s, "OpenFOAM cells", static_cast<double>(c.nx) * c.ny, 4000.); };
   if (c.incompressible) {
-    // Every function object samples at whole intervals of run time (the step
-    // adapts to land on them); the end is a whole number of intervals.
+    // Every function object samples at the step nearest each whole interval
+    // of run time (the step is not cut to land on them); the end is a whole
+    // number of intervals.
     c.sample_interval = s.probes.interval;
     if (!(end > 0.) || c.sample_interval > end * (1. + 1e-9)) {
       throw scene::SceneError(s.source + ": end time " + num(end) + " s must be at least the [probes] interval " +
@@ -341,8 +342,8 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   put("ny", std::to_string(c.ny), "");
   put(schema::key::nCells, std::to_string(static_cast<long>(c.nx) * c.ny), "");
   d.list(schema::key::yEdges, c.y_edges, "y of the cell edges of a column [m]");
-  o << "\n// Time: adaptive step; every function object samples at whole\n"
-       "// sampleInterval (the step adapts to land on them)\n";
+  o << "\n// Time: adaptive step, at most sampleInterval; every function object\n"
+       "// samples at the step nearest each whole sampleInterval\n";
   put(schema::key::deltaT, num(c.dt), "first time step [s]");
   put(schema::key::maxCo, num(s.foam.courant), "[foam] courant");
   put("maxAlphaCo", num(s.foam.courant), "[foam] courant");
@@ -380,14 +381,15 @@ std::string incompressible_settings(const scene::Scene& s, const CaseNumbers& c)
   d.list(schema::key::gaugeCellX, c.gauge_x, "the centre of the column of cells each gauge reads [m]");
   d.points("gaugeLocations", "the cell centres of each gauge's column, gauge by gauge", gauges, c.z_mid);
   o << "\n// One surfaces function object per snapshot, active for the one step\n"
-       "// that lands on the snapshot time (system/snapshotSurfaces is the template)\n";
+       "// nearest the snapshot time (OpenFOAM widens the window [timeStart,\n"
+       "// timeEnd] by half a step each side; system/snapshotSurfaces is the template)\n";
   o << schema::key::snapshotFunctions << "\n{\n";
   for (std::size_t i = 0; i < c.snapshots.size(); ++i) {
-    const double tk = c.snapshots[i], w = 1e-3 * c.sample_interval;
+    const double tk = c.snapshots[i];
     o << "    " << schema::snapshot_prefix << i << "\n    {\n"
       << "        #include \"snapshotSurfaces\"\n"
-      << "        timeStart       " << num(tk - w) << ";  // ST " << num(tk) << " s\n"
-      << "        timeEnd         " << num(tk + w) << ";\n"
+      << "        timeStart       " << num(tk) << ";  // ST " << num(tk) << " s\n"
+      << "        timeEnd         " << num(tk) << ";\n"
       << "    }\n";
   }
   o << "}\n";

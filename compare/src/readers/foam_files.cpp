@@ -170,21 +170,18 @@ std::vector<std::vector<double>> series(const fs::path& pp, const std::string& f
   return out;
 }
 
-/// The series runs from the start to endTime without a missing sample: it
-/// ends at most one probe interval before endTime, and no two samples (nor
-/// the start, t = 0, and the first) lie two sampling steps apart.
-void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what,
-                  double every, double dt, double interval, double end) {
+void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what, double max_gap,
+                  double end_slack, double end) {
   if (rows.empty()) throw ReadError(what + ": no rows");
   double prev = 0.;
   for (const auto& r : rows) {
-    if (r[0] - prev > 2. * every - 0.5 * dt) {
+    if (r[0] - prev >= max_gap) {
       const std::string b = fmt::format(": samples missing between t = {:.6g} s and {:.6g} s", prev, r[0]);
       throw ReadError(what + b);
     }
     prev = r[0];
   }
-  if (end - prev > interval + 0.5 * dt) {
+  if (end - prev > end_slack) {
     const std::string b = fmt::format(": truncated, ends at t = {:.6g} s, the run's endTime is {:.6g} s", prev,
                   end);
     throw ReadError(what + b);

@@ -32,8 +32,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// caseSettings and controlDict, and the sampling they imply.
 /// compressibleInterFoam runs at a fixed step dt, its probes every
 /// probeEvery steps and its other series every step; interFoam adapts its
-/// step and samples everything at whole sampleInterval, so that is its rows'
-/// spacing dt, and its last sample is at endTime.
+/// step (at most sampleInterval) and samples everything at the step nearest
+/// each whole sampleInterval, so that is its rows' spacing dt (within half
+/// a step), and its last sample is at endTime.
 struct Case {
   fs::path dir, pp, cs_file;
   Entries cs;
@@ -46,10 +47,15 @@ struct Case {
   double tol = 0.;       ///< time resolution
   std::vector<double> edges;  ///< interFoam: the y of a column's cell edges (graded rows above the water)
 
-  /// A function object's rows, checked to cover the run at `every`.
+  /// A function object's rows, checked to cover the run at `every`. The
+  /// compressible case's fixed steps land on every sample: two are at most
+  /// `every` apart (a missing one leaves 2 every). interFoam samples at the
+  /// step nearest each interval, its steps at most one interval long: two
+  /// samples are less than two intervals apart.
   Rows rows(const schema::FunctionObject& fo, const Pick& pick, double every) const {
     Rows r = series(pp, fo.name, fo.file, pick, tol);
-    check_covers(r, (pp / fo.name).string(), every, dt, end_gap, end);
+    const double max_gap = inco ? 2. * every : 2. * every - 0.5 * dt;
+    check_covers(r, (pp / fo.name).string(), max_gap, end_gap + 0.5 * dt, end);
     return r;
   }
   [[nodiscard]] std::string where(const schema::FunctionObject& fo) const { return (pp / fo.name).string(); }
