@@ -125,7 +125,11 @@ TEST(FoamInflow, ReadsTheRunOnTheSampleGrid) {
   const double dt = s.probes.interval;
   const auto n = static_cast<std::size_t>(std::lround(s.run.end_time / dt));
   ASSERT_EQ(r.t.size(), n);
-  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(r.t[i], static_cast<double>(i + 1) * dt, 1e-9 * dt) << i;
+  // Sample i + 1 is the step nearest (i + 1) dt, the steps at most dt long;
+  // the end is landed on.
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(r.t[i], static_cast<double>(i + 1) * dt, 0.5 * dt) << i;
+  for (std::size_t i = 1; i < n; ++i) EXPECT_GT(r.t[i], r.t[i - 1]) << i;
+  EXPECT_NEAR(r.t.back(), s.run.end_time, 1e-9 * dt);
   for (const auto* f : {&r.p_max, &r.wall_force, &r.water_volume, &r.runup, &r.ct}) EXPECT_EQ(f->size(), n);
   ASSERT_EQ(r.probe.size(), s.probes.heights.size());
   for (const auto& p : r.probe) EXPECT_EQ(p.size(), n);
@@ -139,11 +143,11 @@ TEST(FoamInflow, ReadsTheRunOnTheSampleGrid) {
   EXPECT_NE(r.settings.find("interFoam, cells 0.01 m near the water, adaptive dt (Courant 0.5), 1 rank"),
             std::string::npos)
       << r.settings;
-  // Snapshots at the scene's times, every cell
+  // Snapshots at the step nearest each of the scene's times, every cell
   ASSERT_EQ(r.snapshots.size(), s.run.snapshot_times.size());
   const auto edges = settings_list(kRun / "system/caseSettings", "yEdges");
   for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
-    EXPECT_NEAR(r.snapshots[k].t, s.run.snapshot_times[k], 1e-9);
+    EXPECT_NEAR(r.snapshots[k].t, s.run.snapshot_times[k], 0.5 * dt);
     EXPECT_EQ(r.snapshots[k].x.size(), static_cast<std::size_t>(std::lround(s.geometry.L / s.foam.cell)) * (edges.size() - 1));
   }
   std::printf("%s: %zu samples to %.4g s, %ld steps, CT %.2f s\n", r.settings.c_str(), r.t.size(), r.t.back(),

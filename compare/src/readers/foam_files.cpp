@@ -170,16 +170,19 @@ std::vector<std::vector<double>> series(const fs::path& pp, const std::string& f
   return out;
 }
 
-void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what, double max_gap,
+void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what, double every,
                   double end_slack, double end) {
   if (rows.empty()) throw ReadError(what + ": no rows");
   double prev = 0.;
+  double k_prev = 0.;
   for (const auto& r : rows) {
-    if (r[0] - prev >= max_gap) {
+    const double k = std::floor(r[0] / every + 0.5);
+    if (k - k_prev > 1.) {
       const std::string b = fmt::format(": samples missing between t = {:.6g} s and {:.6g} s", prev, r[0]);
       throw ReadError(what + b);
     }
     prev = r[0];
+    k_prev = k;
   }
   if (end - prev > end_slack) {
     const std::string b = fmt::format(": truncated, ends at t = {:.6g} s, the run's endTime is {:.6g} s", prev,

@@ -56,10 +56,11 @@ std::size_t column(const Table& t, const Columns& c, std::string_view name);
 using Pick = std::function<std::vector<std::size_t>(const Table&)>;
 std::vector<std::vector<double>> series(const fs::path& pp, const std::string& fo, const std::string& name,
                                         const Pick& pick, double tol);
-/// The series runs from the start to endTime without a missing sample: no
-/// two samples (nor the start, t = 0, and the first) `max_gap` or more
-/// apart, and the last no more than `end_slack` before endTime.
-void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what, double max_gap,
+/// The series runs from the start to endTime without a missing sample:
+/// sample k lies within half an interval `every` of k every (the one a time
+/// rounds to), so the first is sample 0 or 1 and each next one the one
+/// after; the last lies no more than `end_slack` before endTime.
+void check_covers(const std::vector<std::vector<double>>& rows, const std::string& what, double every,
                   double end_slack, double end);
 /// The row whose time is nearest ts, within half a time step.
 const std::vector<double>& nearest(const std::vector<std::vector<double>>& rows, double ts, double dt,

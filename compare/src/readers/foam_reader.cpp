@@ -47,15 +47,13 @@ struct Case {
   double tol = 0.;       ///< time resolution
   std::vector<double> edges;  ///< interFoam: the y of a column's cell edges (graded rows above the water)
 
-  /// A function object's rows, checked to cover the run at `every`. The
-  /// compressible case's fixed steps land on every sample: two are at most
-  /// `every` apart (a missing one leaves 2 every). interFoam samples at the
-  /// step nearest each interval, its steps at most one interval long: two
-  /// samples are less than two intervals apart.
+  /// A function object's rows, checked to cover the run at `every` (the
+  /// compressible case's fixed steps land on every sample; interFoam samples
+  /// at the step nearest each interval, its steps at most one interval long,
+  /// so within half an interval of it).
   Rows rows(const schema::FunctionObject& fo, const Pick& pick, double every) const {
     Rows r = series(pp, fo.name, fo.file, pick, tol);
-    const double max_gap = inco ? 2. * every : 2. * every - 0.5 * dt;
-    check_covers(r, (pp / fo.name).string(), max_gap, end_gap + 0.5 * dt, end);
+    check_covers(r, (pp / fo.name).string(), every, end_gap + 0.5 * dt, end);
     return r;
   }
   [[nodiscard]] std::string where(const schema::FunctionObject& fo) const { return (pp / fo.name).string(); }
