@@ -77,7 +77,7 @@ TEST(Checks, DensityOutsideTheBandStopsTheRun) {
 
 // The impact shortens the step below the estimate made with |v| = v0: the
 // front's divergence (zeta, eq. 8) sets it at 0.991 of the estimate from the
-// first step and at 0.990 at most later, so a floor at 0.995 stops the run.
+// first step (and no lower than 0.990 later), so a floor at 0.995 stops the run.
 TEST(Checks, TimeStepBelowTheFloorStopsTheRun) {
   const auto m = failed_run("dt", {"checks.dt_min=0.995"});
   EXPECT_NE(m.find("[checks] dt_min"), std::string::npos) << m;

@@ -206,9 +206,9 @@ std::uint64_t Solver::pair_pass(Rates& out) {
   return pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
 }
 
-Real Solver::rates(Rates& out, bool shift_sums, bool with_step) {
+Real Solver::rates(Rates& out, bool corrector) {
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
-  const bool sums = shift_sums && shift_all_;
+  const bool sums = corrector && shift_all_;
   // A fluid particle's acceleration starts from gravity's.
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -217,7 +217,7 @@ Real Solver::rates(Rates& out, bool shift_sums, bool with_step) {
     if (sums) shift_sums_[static_cast<std::size_t>(i)] = ShiftSum{};
   }
   pairs_ += (this->*(sums ? pass_shift_ : pass_))(out);
-  if (!with_step) return std::numeric_limits<Real>::infinity();
+  if (corrector) return std::numeric_limits<Real>::infinity();  // its step is never used
   const Real h = W_.h();
   const Real cdt = scene_.fluid.c0 * (1. + scene_.sph.xi / 4.);
   Real dt = std::numeric_limits<Real>::max();
@@ -240,7 +240,7 @@ const Rates& Solver::compute_rates_now() {
 
 std::uint64_t Solver::rate_pass(bool with_shift_sums) {
   const std::uint64_t before = pairs_;
-  rates(rates_, with_shift_sums, !with_shift_sums);
+  rates(rates_, with_shift_sums);
   return pairs_ - before;
 }
 
@@ -368,7 +368,7 @@ Real Solver::step(Real t_target) {
   integrator_.predict(P_, rates_, l.dt);
   inflow_.advance(P_, l.dt, threads_);  // at its imposed speed: where it will be at the step's end
   refresh_state();
-  rates(predicted_, true, false);  // rates at the predicted state (and the shifting's sums)
+  rates(predicted_, true);  // rates at the predicted state (and the shifting's sums)
   integrator_.correct(P_, rates_, predicted_, l.dt);
   refresh_state();
   if (scene_.physics.shifting) shift(l.dt);

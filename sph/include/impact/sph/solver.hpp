@@ -126,10 +126,10 @@ class Solver {
   void shift(Real dt);    // [physics] shifting: move the fluid particles after a step (sums of the corrector's pass)
   [[noreturn]] void fail(std::size_t i, const std::string& what) const;
   [[nodiscard]] bool stale_after(Real dt) const;  // would the predictor take a particle past the skin?
-  // the rates of the current state; returns the eq. (7) step (infinity
-  // without with_step: the corrector's pass needs none); with shift_sums
-  // (and [physics] shifting) also the shifting's sums
-  Real rates(Rates& out, bool shift_sums = false, bool with_step = true);
+  // the rates of the current state; returns the eq. (7) step, or for the
+  // corrector's pass, which needs none, infinity; the corrector's pass also
+  // forms the shifting's sums where every particle is shifted
+  Real rates(Rates& out, bool corrector = false);
   template <int Mask>
   std::uint64_t pair_pass(Rates& out);
   template <std::size_t... I>
