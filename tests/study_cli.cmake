@@ -7,6 +7,10 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 expect_exit("no plan" ${EXIT_USAGE} "--plan is required" ${STUDY} --out ${WORK}/out)
 expect_exit("missing plan file" ${EXIT_BAD_INPUT} "study: .*/nowhere.toml: TOML error"
   ${STUDY} --plan ${WORK}/nowhere.toml --out ${WORK}/out)
+expect_exit("no threads" ${EXIT_USAGE} "--threads: Value 0 not in range"
+  ${STUDY} --plan ${SRC}/bench/study.toml --out ${WORK}/out --threads 0 --dry-run)
+expect_exit("no cores" ${EXIT_USAGE} "--cores: Value -2 not in range"
+  ${STUDY} --plan ${SRC}/bench/study.toml --out ${WORK}/out --cores -2 --dry-run)
 # bad_plan(label pattern text): a plan with a budget and the given text is refused
 function(bad_plan label pattern text)
   file(WRITE ${WORK}/${label}.toml "[budget]\nfull_s = 10\nquick_s = 5\n${text}")

@@ -34,10 +34,10 @@ Outcome read_outcome(const Run& r) {
   return o;
 }
 
-Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how) {
+Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how, int threads) {
   fs::remove_all(r.dir);
   fs::create_directories(r.dir);
-  const std::vector<std::string> argv = impact::plan::command(spec(r), tools);
+  const std::vector<std::string> argv = impact::plan::command(spec(r, threads), tools);
   {
     std::ofstream cmd(r.dir / "command.txt");
     for (const auto& a : argv) cmd << a << " ";
@@ -49,7 +49,7 @@ Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& 
   impact::plan::Exit x;
   try {
     x = impact::plan::run({argv, r.dir / "stdout.txt", r.dir / "stderr.txt", false, limit, kStall},
-                          impact::plan::resources(spec(r), tools, how));
+                          impact::plan::resources(spec(r, threads), tools, how));
   } catch (const std::runtime_error& e) {  // the launcher refused the job: the run did not start
     Outcome o;
     o.state = "failed";

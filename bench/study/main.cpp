@@ -4,7 +4,8 @@
 ///        references, and writes the trade, the convergence orders, the cost
 ///        of each physics term and the stability map.
 ///
-///   study --plan FILE --out DIR [--quick] [--budget S] [--np N] [--dry-run]
+///   study --plan FILE --out DIR [--quick] [--budget S] [--np N] [--threads N]
+///         [--cores N] [--dry-run]
 /// Exit: 0 done; 1 a run hung or a finished run could not be read (the
 /// tables are written all the same), or a run could not be started; 2 a bad
 /// command line; 4 a plan that cannot be read or makes no sense.
@@ -12,7 +13,11 @@
 /// The whole budget is stated before the first run (a CT estimate per run
 /// from the scene's particle or cell count and its step estimate); runs
 /// beyond it are skipped and listed. A run already in DIR/runs/ with the same
-/// scene text and settings is kept. Each run is the solver's own command
+/// scene text and settings is kept. The runs share the cores: each takes
+/// its OpenFOAM ranks or SPH threads (1 by default, so two runs go at once
+/// on 2 cores: the short runs of the study gain nothing from a second core
+/// of their own), a sweep that stops at its first failure keeps its order.
+/// Each run is the solver's own command
 /// (`sph run`, foam_case/Allrun), so a run that fails is stopped by the
 /// solver's own checks; the study records which check fired and when. A run
 /// that neither finishes nor stops on a check is recorded as "hung" (a bug
@@ -35,7 +40,13 @@ int main(int argc, char** argv) {
   bool dry_run = false;
   app.add_flag("--dry-run", dry_run, "State the plan and its budget, run nothing");
   app.add_option("--budget", budget, "CT budget [s], instead of the plan's")->check(CLI::PositiveNumber);
-  app.add_option("--np", tools.np, "MPI ranks of the OpenFOAM runs")->check(CLI::PositiveNumber);
+  app.add_option("--np", tools.np, "MPI ranks of each OpenFOAM run (default 1)")->check(CLI::PositiveNumber);
+  int threads = 1;
+  app.add_option("--threads", threads, "Threads of each SPH run (default 1)")->check(CLI::Range(1, 1024));
+  int cores = impact::plan::machine_cores();
+  app.add_option("--cores", cores, "Cores the runs share: a run starts once its ranks or threads are free "
+                                   "(default: the cores this process may run on)")
+      ->check(CLI::Range(1, 1024));
   std::string launcher_name = "local";
   std::vector<std::string> slurm_args;
   app.add_option("--launcher", launcher_name, "Where the runs run: local (child processes) or slurm (one sbatch job per run)")
@@ -89,38 +100,85 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (dry_run) return impact::kExitOk;
 
-    // The runs, in plan order; a sweep stops at its first failure when asked.
+    // The runs, as jobs of one pool on the cores: each takes its ranks or
+    // threads; a sweep that stops at its first failure runs in order (each of
+    // its runs waits for the one before), and the jobs are listed longest
+    // chain first, so that no long run is left to end alone.
     const auto t0 = std::chrono::steady_clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    std::mutex print;
     double done_est = 0.;
     int made = 0;
-    for (const auto& G : p.groups) {
-      bool failed_before = false;
-      for (std::size_t k : G.runs) {
-        const Run& r = p.runs[k];
-        if (failed_before && M[k].outcome.state != "refused") {
-          M[k].outcome = {"not run", 0., "the sweep failed at an earlier value"};
-          continue;
-        }
-        if (M[k].outcome.state == "not run") {
-          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const double eta = done_est > 0. ? (planned - done_est) * el / done_est : planned - done_est;
-          std::printf("study: [%.0f s, ETA %.0f s] %s %s (%s, estimate %.0f s) ...", el, eta, r.group.c_str(),
-                      r.label.c_str(), r.solver.c_str(), r.est_s);
-          std::fflush(stdout);
-          M[k].outcome = execute(r, tools, launcher);
-          if (impact::plan::interrupted()) {
-            std::printf(" interrupted\nstudy: interrupted; the runs done are kept for the next call\n");
-            return impact::kExitFailed;
-          }
-          done_est += r.est_s;
-          ++made;
-          std::printf(" %s in %.1f s%s\n", M[k].outcome.state.c_str(), M[k].outcome.ct_s,
-                      M[k].outcome.state == "ok" ? "" : (": " + M[k].outcome.detail).c_str());
-          std::fflush(stdout);
-        }
-        const auto& st = M[k].outcome.state;
-        if (G.until_failure && (st == "failed" || st == "hung" || st == "refused")) failed_before = true;
+    struct Link {
+      std::size_t run;
+      std::optional<std::size_t> before;  ///< the run before it in a sweep that stops at a failure
+      std::size_t group;
+      double chain_s = 0.;                ///< its estimate and those of the runs that wait for it
+    };
+    std::vector<Link> links;
+    for (std::size_t g = 0; g < p.groups.size(); ++g) {
+      const Group& G = p.groups[g];
+      const std::size_t first = links.size();
+      for (std::size_t i = 0; i < G.runs.size(); ++i) {
+        const std::size_t k = G.runs[i];
+        if (!G.until_failure && M[k].outcome.state != "not run") continue;
+        links.push_back({k, G.until_failure && i > 0 ? std::optional{G.runs[i - 1]} : std::nullopt, g});
       }
+      double rest = 0.;  // a sweep's runs, from its last
+      for (std::size_t j = links.size(); j-- > first;) {
+        const double own = M[links[j].run].outcome.state == "not run" ? p.runs[links[j].run].est_s : 0.;
+        rest = G.until_failure ? rest + own : own;
+        links[j].chain_s = rest;
+      }
+    }
+    std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.chain_s > b.chain_s; });
+    std::vector<std::size_t> job_of(p.runs.size(), links.size());
+    for (std::size_t j = 0; j < links.size(); ++j) job_of[links[j].run] = j;
+    std::vector<impact::plan::Job> jobs;
+    for (const Link& l : links) {
+      const Run& r = p.runs[l.run];
+      impact::plan::Job job;
+      job.cores = r.solver == "sph" ? threads : tools.np;
+      if (l.before) job.after = {job_of[*l.before]};
+      job.work = [&, k = l.run, before = l.before] {
+        if (before) {
+          const auto& st = M[*before].outcome.state;
+          const bool failed_before = st == "failed" || st == "hung" || st == "refused" ||
+                                     (st == "not run" && !M[*before].outcome.detail.empty());
+          if (failed_before && M[k].outcome.state != "refused") {
+            M[k].outcome = {"not run", 0., "the sweep failed at an earlier value"};
+            return;
+          }
+        }
+        if (M[k].outcome.state != "not run" || impact::plan::interrupted()) return;
+        const Run& run = p.runs[k];
+        {
+          const std::lock_guard g(print);
+          std::printf("study: [%.0f s] %s %s (%s, estimate %.0f s) started\n", elapsed(), run.group.c_str(),
+                      run.label.c_str(), run.solver.c_str(), run.est_s);
+          std::fflush(stdout);
+        }
+        Outcome o = execute(run, tools, launcher, threads);
+        const std::lock_guard g(print);
+        M[k].outcome = o;
+        if (impact::plan::interrupted()) return;
+        done_est += run.est_s;
+        ++made;
+        const double el = elapsed();
+        std::printf("study: [%.0f s, ETA %.0f s] %s %s: %s in %.1f s%s\n", el,
+                    done_est > 0. ? (planned - done_est) * el / done_est : planned - done_est, run.group.c_str(),
+                    run.label.c_str(), o.state.c_str(), o.ct_s, o.state == "ok" ? "" : (": " + o.detail).c_str());
+        std::fflush(stdout);
+      };
+      jobs.push_back(std::move(job));
+    }
+    std::printf("study: the runs share %d core(s): each OpenFOAM run on %d rank(s), each SPH run on %d "
+                "thread(s), as many at once as the cores hold\n", cores, tools.np, threads);
+    std::fflush(stdout);
+    impact::plan::run_pool(jobs, cores);
+    if (impact::plan::interrupted()) {
+      std::printf("study: interrupted; the runs done are kept for the next call\n");
+      return impact::kExitFailed;
     }
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -152,7 +210,10 @@ int main(int argc, char** argv) {
       impact::compare::write_file(out / "runs.csv", o.str());
     }
     figures(p, M, out);
-    study_md(p, M, conv_md, cost_md, out, planned, spent);
+    study_md(p, M, conv_md, cost_md, out, planned, spent,
+             fmt::format("the runs of this call sharing {} core(s), each OpenFOAM run on {} rank(s) and each SPH "
+                         "run on {} thread(s), as many at once as the cores hold",
+                         cores, tools.np, threads));
     int hung = 0, unreadable = 0;
     for (const auto& m : M) {
       hung += m.outcome.state == "hung";

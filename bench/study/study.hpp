@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -27,6 +28,7 @@
 #include "impact/compare/foam_reader.hpp"
 #include "impact/compare/record.hpp"
 #include "impact/compare/tables.hpp"
+#include "impact/plan/pool.hpp"
 #include "impact/plan/run.hpp"
 #include "impact/plan/runner.hpp"
 #include "impact/scene/exit_codes.hpp"
@@ -56,10 +58,12 @@ struct Run {
 
 /// The run as the run plan knows it: its folder holds the stamp, the SPH
 /// run file run.h5 or the OpenFOAM case case/.
-inline impact::plan::RunSpec spec(const Run& r) {
+/// An SPH run takes `threads` threads (0: the scene's); they are not part of
+/// the stamp (the results do not depend on them).
+inline impact::plan::RunSpec spec(const Run& r, int threads = 0) {
   const bool sph = r.solver == "sph";
   return {sph ? impact::plan::Solver::sph : impact::plan::Solver::foam, r.scene, r.sets, r.dir,
-          sph ? r.dir / "run.h5" : r.dir / "case"};
+          sph ? r.dir / "run.h5" : r.dir / "case", threads};
 }
 
 using Tools = impact::plan::Tools;
@@ -126,8 +130,9 @@ Plan read_plan(const fs::path& file, const fs::path& out, bool quick, std::optio
 
 /// A run's recorded outcome when its stamp matches ("not run" otherwise).
 Outcome read_outcome(const Run& r);
-/// Makes the run (the solver's own command) and records its outcome.
-Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how);
+/// Makes the run (the solver's own command; an SPH run on `threads`
+/// threads) and records its outcome.
+Outcome execute(const Run& r, const Tools& tools, const impact::plan::Launcher& how, int threads);
 
 /// A finished run's figures against their references.
 std::vector<Metric> measure(const Run& r);
@@ -145,6 +150,7 @@ std::string value_text(const Run& r);
 void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out);
 /// study.md: the budget, the trade, the orders, the cost and the stability map.
 void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream& conv, std::ostringstream& cost,
-              const fs::path& out, double planned_s, double spent_s);
+              const fs::path& out, double planned_s, double spent_s,
+              const std::string& cores);
 
 }  // namespace impact::study

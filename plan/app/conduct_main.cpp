@@ -11,7 +11,6 @@
 ///        previous scene's last run ends. `./Allrun` calls it once.
 ///        Exit codes: impact/scene/exit_codes.hpp.
 #include <fmt/format.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -23,7 +22,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -86,13 +84,6 @@ struct Options {
   int np = 0;               ///< OpenFOAM ranks; 0: by the mesh (schedule)
   plan::Launcher launcher;  ///< where the solvers run (compare runs here)
 };
-
-int cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  return ::sched_getaffinity(0, sizeof set, &set) == 0 ? std::max(1, CPU_COUNT(&set))
-                                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 /// One solver run of the scene: kept when up to date, made otherwise.
 void solver_run(const plan::RunSpec& r, const plan::Tools& tools, const Options& o, const std::string& name,
@@ -234,7 +225,7 @@ class SceneWork {
 };
 
 int conduct(const Options& o) {
-  const int n = cores();
+  const int n = plan::machine_cores();
   // every scene read and checked before anything runs
   std::vector<std::unique_ptr<SceneWork>> work;
   for (const fs::path& scene : o.scenes) work.push_back(std::make_unique<SceneWork>(scene, o, n));

@@ -1,6 +1,8 @@
 /// \file pool.cpp
 #include "impact/plan/pool.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <exception>
@@ -103,6 +105,13 @@ void run_pool(const std::vector<Job>& jobs, int cores) {
   lock.unlock();
   threads.clear();  // joins
   if (failed) std::rethrow_exception(failed);
+}
+
+int machine_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof set, &set) == 0 ? std::max(1, CPU_COUNT(&set))
+                                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace impact::plan

@@ -1,15 +1,16 @@
 #!/bin/bash
 # ./Allrun --study --quick in a temporary folder: the study's tables and
 # figures exist with their columns; every run that did not finish names the
-# check that stopped it; the convergence series gives an order; a second
-# call keeps every run. Arguments: repository root, build folder, and the
+# check that stopped it; the convergence series gives an order; the runs
+# share the cores (each on one, two at once here); a second call keeps every
+# run. Arguments: repository root, build folder, and the
 # results folder (kept for regression_study_slurm, which compares with it).
 set -eu
 root=$1 build=$2 keep=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 rm -rf "$keep"
-IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --np 2 --out "$keep" > "$tmp/study.log" 2>&1 \
+IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --out "$keep" > "$tmp/study.log" 2>&1 \
     || { tail -n 30 "$tmp/study.log"; exit 1; }
 s="$keep/study"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -34,8 +35,13 @@ awk -F, '$1 == "sph" && $2 == "bed_plateau" && $3 != "" { f = 1 } END { exit !f 
 awk -F, '$4 == "failed" { n++; if ($0 !~ /ST [0-9.e-]+ s/) bad = 1 } END { exit !(n >= 1 && !bad) }' "$s/stability.csv" \
     || fail "stability.csv: no failed run, or one without the check and ST"
 grep -q "^## Cheapest setting per accuracy level" "$s/study.md" || fail "study.md has no Pareto table"
+# Each run takes one core, so on a machine of two or more a run starts while another runs
+if [ "$(nproc)" -ge 2 ]; then
+    awk '/ started$/ { if (++busy > most) most = busy } /: (ok|failed|refused|hung) in / { busy-- } END { exit !(most >= 2) }' \
+        "$tmp/study.log" || fail "no two runs at once on $(nproc) cores"
+fi
 # Resumed: a second call makes no run
-IMPACT_BUILD_DIR="$build" "$build/bench/study" --plan "$root/bench/study.toml" --out "$s" --quick --np 2 > "$tmp/again.log" 2>&1 \
+IMPACT_BUILD_DIR="$build" "$build/bench/study" --plan "$root/bench/study.toml" --out "$s" --quick > "$tmp/again.log" 2>&1 \
     || { tail -n 20 "$tmp/again.log"; exit 1; }
 grep -q "study: 0 runs made" "$tmp/again.log" || fail "the second call ran again: $(grep 'runs made' "$tmp/again.log")"
 # The budget: with 1 s, the runs not yet made are listed as skipped and none is made

@@ -19,7 +19,7 @@ conf=$(bash "$here/slurm_local.sh" "$tmp/slurm") || exit $?
 export SLURM_CONF=$conf
 fail() { echo "FAIL: $*"; exit 1; }
 [ -f "$local/study/trade.csv" ] || fail "no local study in $local (the study_quick fixture)"
-IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --np 2 --launcher slurm --out "$tmp/r" > "$tmp/study.log" 2>&1 \
+IMPACT_BUILD_DIR="$build" "$root/Allrun" --study --quick --launcher slurm --out "$tmp/r" > "$tmp/study.log" 2>&1 \
     || { tail -n 30 "$tmp/study.log"; exit 1; }
 s="$tmp/r/study"
 # every run was a Slurm job

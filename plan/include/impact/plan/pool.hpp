@@ -29,4 +29,7 @@ struct Job {
 /// runs (std::invalid_argument).
 void run_pool(const std::vector<Job>& jobs, int cores);
 
+/// The cores this process may run on (its CPU affinity), at least 1.
+[[nodiscard]] int machine_cores();
+
 }  // namespace impact::plan
