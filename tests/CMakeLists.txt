@@ -75,6 +75,11 @@ add_test(NAME study_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:study> -DSRC=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/study_cli.cmake)
 set_tests_properties(study_cli_bad_input PROPERTIES LABELS unit)
+# The study's runs shared: a run two groups ask for is made once.
+add_test(NAME study_same_run_once
+  COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:study> -DSRC=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_runs -P ${CMAKE_CURRENT_SOURCE_DIR}/study_runs.cmake)
+set_tests_properties(study_same_run_once PROPERTIES LABELS unit ENVIRONMENT "IMPACT_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # conduct (the main job's work on its scenes) on bad input.
 add_test(NAME conduct_cli_bad_input
   COMMAND ${CMAKE_COMMAND} -DCONDUCT=$<TARGET_FILE:conduct> -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}

@@ -79,8 +79,9 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
     const auto& s = m.outcome.state;
     ++counts[s == "ok" ? 0 : s == "failed" ? 1 : s == "refused" ? 2 : s == "hung" ? 3 : s == "skipped" ? 4 : 5];
   }
-  o << p.runs.size() << " runs planned, CT estimate " << str("{:.0f}", planned_s) << " s against a budget of "
-    << str("{:.0f}", p.budget_s) << " s; CT spent in this call " << str("{:.0f}", spent_s) << " s (runs kept from "
+  o << p.runs.size() << " runs planned, those to make estimated at " << str("{:.0f}", planned_s)
+    << " s on the cores against a budget of "
+    << str("{:.0f}", p.budget_s) << " s; this call's runs took " << str("{:.0f}", spent_s) << " s (runs kept from "
     << "an earlier call cost nothing). Outcomes: " << counts[0] << " ok, " << counts[1] << " failed on a check, "
     << counts[2] << " refused by the scene, " << counts[3] << " hung, " << counts[4] << " skipped (over budget), "
     << counts[5] << " not run. CT is the wall-clock time of each solver command (its mesh and set-up included), "

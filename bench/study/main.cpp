@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "The plan's reduced grid and budget");
   bool dry_run = false;
   app.add_flag("--dry-run", dry_run, "State the plan and its budget, run nothing");
-  app.add_option("--budget", budget, "CT budget [s], instead of the plan's")->check(CLI::PositiveNumber);
+  app.add_option("--budget", budget, "Budget of the runs' wall-clock time [s] (their CT estimates over the cores), instead of the plan's")->check(CLI::PositiveNumber);
   app.add_option("--np", tools.np, "MPI ranks of each OpenFOAM run (default 1)")->check(CLI::PositiveNumber);
   int threads = 1;
   app.add_option("--threads", threads, "Threads of each SPH run (default 1)")->check(CLI::Range(1, 1024));
@@ -85,7 +85,12 @@ int main(int argc, char** argv) {
       } else if (const Outcome o = read_outcome(r); o.state != "not run") {
         M[k].outcome = o;
         plan = "kept (" + o.state + ")";
-      } else if (planned + r.est_s > p.budget_s) {
+      } else if (r.same_as) {
+        const Run& f = p.runs[*r.same_as];
+        if (M[*r.same_as].outcome.state == "skipped") M[k].outcome = M[*r.same_as].outcome;
+        plan = M[k].outcome.state == "skipped" ? "skipped (as " + f.group + " " + f.label + ")"
+                                               : "the same run as " + f.group + " " + f.label;
+      } else if ((planned + r.est_s) / cores > p.budget_s) {
         M[k].outcome = {"skipped", 0., "estimate " + str("{:.0f}", r.est_s) + " s beyond the budget of " +
                                            str("{:.0f}", p.budget_s) + " s"};
         plan = "skipped (over budget)";
@@ -96,7 +101,8 @@ int main(int argc, char** argv) {
       std::printf("%-22s %-28s %-6s %8.0f s  %s\n", r.group.c_str(), r.label.c_str(), r.solver.c_str(), r.est_s,
                   plan.c_str());
     }
-    std::printf("study: budget %.0f s; runs to make: estimate %.0f s\n", p.budget_s, planned);
+    std::printf("study: budget %.0f s; runs to make: estimate %.0f s of CT, %.0f s on %d core(s)\n", p.budget_s,
+                planned, planned / cores, cores);
     std::fflush(stdout);
     if (dry_run) return impact::kExitOk;
 
@@ -109,24 +115,24 @@ int main(int argc, char** argv) {
     std::mutex print;
     double done_est = 0.;
     int made = 0;
+    // A run made once for several of the plan's (same_as) waits for the first.
     struct Link {
       std::size_t run;
       std::optional<std::size_t> before;  ///< the run before it in a sweep that stops at a failure
-      std::size_t group;
       double chain_s = 0.;                ///< its estimate and those of the runs that wait for it
     };
     std::vector<Link> links;
-    for (std::size_t g = 0; g < p.groups.size(); ++g) {
-      const Group& G = p.groups[g];
+    for (const Group& G : p.groups) {
       const std::size_t first = links.size();
       for (std::size_t i = 0; i < G.runs.size(); ++i) {
         const std::size_t k = G.runs[i];
         if (!G.until_failure && M[k].outcome.state != "not run") continue;
-        links.push_back({k, G.until_failure && i > 0 ? std::optional{G.runs[i - 1]} : std::nullopt, g});
+        links.push_back({k, G.until_failure && i > 0 ? std::optional{G.runs[i - 1]} : std::nullopt});
       }
       double rest = 0.;  // a sweep's runs, from its last
       for (std::size_t j = links.size(); j-- > first;) {
-        const double own = M[links[j].run].outcome.state == "not run" ? p.runs[links[j].run].est_s : 0.;
+        const std::size_t k = links[j].run;
+        const double own = M[k].outcome.state == "not run" && !p.runs[k].same_as ? p.runs[k].est_s : 0.;
         rest = G.until_failure ? rest + own : own;
         links[j].chain_s = rest;
       }
@@ -134,12 +140,27 @@ int main(int argc, char** argv) {
     std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.chain_s > b.chain_s; });
     std::vector<std::size_t> job_of(p.runs.size(), links.size());
     for (std::size_t j = 0; j < links.size(); ++j) job_of[links[j].run] = j;
+    // A run is measured as soon as it ends, on the core its solver leaves,
+    // one at a time (the HDF5 library is not thread-safe).
+    std::mutex measuring;
+    std::vector<char> measured(p.runs.size(), 0);
+    const auto measure_run = [&](std::size_t k) {
+      const std::lock_guard g(measuring);
+      measured[k] = 1;
+      if (M[k].outcome.state != "ok" || p.runs[k].kind == "stability") return;
+      try {
+        M[k].metrics = measure(p.runs[k]);
+      } catch (const std::exception& e) {
+        M[k].measure_error = e.what();
+      }
+    };
     std::vector<impact::plan::Job> jobs;
     for (const Link& l : links) {
       const Run& r = p.runs[l.run];
       impact::plan::Job job;
       job.cores = r.solver == "sph" ? threads : tools.np;
-      if (l.before) job.after = {job_of[*l.before]};
+      if (l.before) job.after.push_back(job_of[*l.before]);
+      if (r.same_as && job_of[*r.same_as] < links.size()) job.after.push_back(job_of[*r.same_as]);
       job.work = [&, k = l.run, before = l.before] {
         if (before) {
           const auto& st = M[*before].outcome.state;
@@ -152,23 +173,31 @@ int main(int argc, char** argv) {
         }
         if (M[k].outcome.state != "not run" || impact::plan::interrupted()) return;
         const Run& run = p.runs[k];
+        if (run.same_as && M[*run.same_as].outcome.state != "not run") {  // made (or kept) as the first
+          const std::lock_guard g(print);
+          M[k].outcome = M[*run.same_as].outcome;
+          return;
+        }
         {
           const std::lock_guard g(print);
           std::printf("study: [%.0f s] %s %s (%s, estimate %.0f s) started\n", elapsed(), run.group.c_str(),
                       run.label.c_str(), run.solver.c_str(), run.est_s);
           std::fflush(stdout);
         }
-        Outcome o = execute(run, tools, launcher, threads);
-        const std::lock_guard g(print);
-        M[k].outcome = o;
-        if (impact::plan::interrupted()) return;
-        done_est += run.est_s;
-        ++made;
-        const double el = elapsed();
-        std::printf("study: [%.0f s, ETA %.0f s] %s %s: %s in %.1f s%s\n", el,
-                    done_est > 0. ? (planned - done_est) * el / done_est : planned - done_est, run.group.c_str(),
-                    run.label.c_str(), o.state.c_str(), o.ct_s, o.state == "ok" ? "" : (": " + o.detail).c_str());
-        std::fflush(stdout);
+        const Outcome o = execute(run, tools, launcher, threads);
+        {
+          const std::lock_guard g(print);
+          M[k].outcome = o;
+          if (impact::plan::interrupted()) return;
+          done_est += run.est_s;
+          ++made;
+          const double el = elapsed();
+          std::printf("study: [%.0f s, ETA %.0f s] %s %s: %s in %.1f s%s\n", el,
+                      done_est > 0. ? (planned - done_est) * el / done_est : planned - done_est, run.group.c_str(),
+                      run.label.c_str(), o.state.c_str(), o.ct_s, o.state == "ok" ? "" : (": " + o.detail).c_str());
+          std::fflush(stdout);
+        }
+        measure_run(k);
       };
       jobs.push_back(std::move(job));
     }
@@ -182,15 +211,9 @@ int main(int argc, char** argv) {
     }
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    // Metrics of every finished run.
-    for (std::size_t k = 0; k < p.runs.size(); ++k) {
-      if (M[k].outcome.state != "ok" || p.runs[k].kind == "stability") continue;
-      try {
-        M[k].metrics = measure(p.runs[k]);
-      } catch (const std::exception& e) {
-        M[k].measure_error = e.what();
-      }
-    }
+    // Metrics of every finished run not measured as it ended (those kept from an earlier call).
+    for (std::size_t k = 0; k < p.runs.size(); ++k)
+      if (!measured[k]) measure_run(k);
     relative_metrics(p, M);
 
     std::ostringstream conv_md, cost_md;
@@ -210,7 +233,7 @@ int main(int argc, char** argv) {
       impact::compare::write_file(out / "runs.csv", o.str());
     }
     figures(p, M, out);
-    study_md(p, M, conv_md, cost_md, out, planned, spent,
+    study_md(p, M, conv_md, cost_md, out, planned / cores, spent,
              fmt::format("the runs of this call sharing {} core(s), each OpenFOAM run on {} rank(s) and each SPH "
                          "run on {} thread(s), as many at once as the cores hold",
                          cores, tools.np, threads));

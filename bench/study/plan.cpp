@@ -4,12 +4,18 @@
 
 namespace impact::study {
 
-// CT per particle-step (SPH, 2 threads) and per cell-step (OpenFOAM, 2
-// ranks) on the 2-core machine, from the full ./Allrun runs; the estimate of
-// an OpenFOAM run adds its set-up (mesh, fields, decomposition).
-constexpr double kSphPerParticleStep = 2.5e-7;
-constexpr double kFoamPerCellStep = 1.0e-6;
-constexpr double kInterFoamPerCellStep = 1.5e-6;
+// CT of a run on one core beside another run (the study's default: two at
+// once on the 2-core machine), fitted to the full study's runs. The SPH's
+// cost per particle-step grows with the pairs (the kernel's support area:
+// 4 h^2 over the paper kernel's (2.6 d0)^2) and with shifting, whose sums
+// ride on every corrector pass (every particle, or those in tension: none
+// before the acoustic phase ends); an OpenFOAM run adds its set-up (mesh,
+// fields, decomposition).
+constexpr double kSphPerParticleStep = 2.4e-7;
+constexpr double kShiftingAll = 1.3;      // fitted to the jet's runs (1110 ns a particle-step against 545 by the support alone, on fewer steps than estimated)
+constexpr double kShiftingTension = 1.8;  // the short term: 410-440 ns against 230-250 in the very short
+constexpr double kFoamPerCellStep = 1.27e-6;
+constexpr double kInterFoamPerCellStep = 0.72e-6;
 constexpr double kFoamSetup = 6.;
 
 std::string slug(const std::string& s) {
@@ -54,7 +60,13 @@ std::vector<std::string> term_sets(const std::string& term, const impact::scene:
 double estimate(const Run& r, const impact::scene::Scene& s) {
   if (r.solver == "sph") {
     const double n = static_cast<double>(s.sph_particle_count() + s.sph_inflow_count());
-    return n * (s.run.end_time / s.sph_dt_estimate()) * kSphPerParticleStep + 1.;
+    const double support = 2. * s.sph.h_over_d0 / 2.6;
+    double shifting = 1.;
+    if (s.physics.shifting)
+      shifting = s.sph.shifting_scope == impact::scene::ShiftingScope::all ? kShiftingAll
+                 : s.run.end_time > 2. * s.acoustic_time()                  ? kShiftingTension
+                                                                            : 1.;
+    return n * (s.run.end_time / s.sph_dt_estimate()) * kSphPerParticleStep * support * support * shifting + 1.;
   }
   const double cells = (s.geometry.L / s.foam.cell) * (s.geometry.height / s.foam.cell);
   if (s.physics.compressible) return cells * (s.run.end_time / s.foam_dt()) * kFoamPerCellStep + kFoamSetup;
@@ -72,6 +84,7 @@ Plan read_plan(const fs::path& file, const fs::path& out, bool quick, std::optio
     plan_error(file, std::string("TOML error: ") + std::string(e.description()));
   }
   Plan p;
+  std::map<std::string, std::size_t> first_of;  // a stamp's first run
   const double b = t["budget"][quick ? "quick_s" : "full_s"].value_or(-1.);
   if (b <= 0.) plan_error(file, std::string("[budget] ") + (quick ? "quick_s" : "full_s") + " missing or not positive");
   p.budget_s = budget.value_or(b);
@@ -186,6 +199,12 @@ Plan read_plan(const fs::path& file, const fs::path& out, bool quick, std::optio
       }
       r.dir = out / "runs" / slug(G.name) / slug(it.label);
       r.stamp = impact::plan::stamp(spec(r));
+      if (r.refused.empty()) {
+        if (const auto [at, fresh] = first_of.try_emplace(r.stamp, p.runs.size()); !fresh) {
+          r.same_as = at->second;
+          r.dir = p.runs[at->second].dir;
+        }
+      }
       G.runs.push_back(p.runs.size());
       p.runs.push_back(std::move(r));
     }

@@ -54,6 +54,9 @@ struct Run {
   std::string stamp;  ///< what the run depends on (scene text, solver, settings)
   fs::path dir;
   std::string refused;  ///< the scene's refusal, when it does not load
+  /// An earlier run of the plan with the same stamp: the run is made once,
+  /// in that run's folder, and serves both.
+  std::optional<std::size_t> same_as;
 };
 
 /// The run as the run plan knows it: its folder holds the stamp, the SPH
