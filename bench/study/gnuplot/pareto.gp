@@ -12,7 +12,7 @@ if (ARGC < 1) { print "usage: gnuplot -c pareto.gp pareto.par"; exit status 2 }
 load ARG1
 set terminal pngcairo size 480*cols,400*rows font ',10'
 set output 'pareto.png'
-set multiplot layout rows,cols title 'Error against computing time (2 cores); lines: the non-dominated settings'
+set multiplot layout rows,cols title 'Error against computing time (CT as study.md states it); lines: the non-dominated settings'
 set logscale xy
 set xlabel 'CT [s]'
 set ylabel '|error|'
