@@ -1,10 +1,11 @@
 # The study's runs on the cores: two runs of the plan with the same stamp
-# (solver, scene text, settings) in two groups are made once and both
-# finish with that run's outcome; a second call keeps it.
+# (solver, scene text, settings) in three groups are made once, all finish
+# with that run's outcome and the two trade groups get the same figures; a
+# second call keeps it.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(group "solver = \"sph\"\nscene = \"${SRC}/scenes/impact-c1400.toml\"\nterm = \"very_short\"\nknob = \"sph.d0\"\nvalues = [0.05]\n")
-file(WRITE ${WORK}/plan.toml "[budget]\nfull_s = 600\nquick_s = 600\n[[group]]\nname = \"a\"\nkind = \"trade\"\n${group}[[group]]\nname = \"b\"\nkind = \"stability\"\n${group}")
+file(WRITE ${WORK}/plan.toml "[budget]\nfull_s = 600\nquick_s = 600\n[[group]]\nname = \"a\"\nkind = \"trade\"\n${group}[[group]]\nname = \"b\"\nkind = \"stability\"\n${group}[[group]]\nname = \"c\"\nkind = \"trade\"\n${group}")
 execute_process(COMMAND ${STUDY} --plan ${WORK}/plan.toml --out ${WORK}/out
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -18,10 +19,10 @@ list(LENGTH starts n)
 if(NOT n EQUAL 1)
   message(FATAL_ERROR "${n} runs started, expected 1:\n${out}")
 endif()
-file(STRINGS ${WORK}/out/runs.csv rows REGEX "^[ab],")
+file(STRINGS ${WORK}/out/runs.csv rows REGEX "^[abc],")
 list(LENGTH rows n)
-if(NOT n EQUAL 2)
-  message(FATAL_ERROR "runs.csv holds ${n} rows of groups a and b, expected 2: ${rows}")
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "runs.csv holds ${n} rows of groups a, b and c, expected 3: ${rows}")
 endif()
 list(GET rows 0 ra)
 list(GET rows 1 rb)
@@ -31,6 +32,19 @@ string(REPLACE ",trade," ",," ra "${ra}")
 string(REPLACE ",stability," ",," rb "${rb}")
 if(NOT ra STREQUAL rb OR NOT ra MATCHES ",ok,")
   message(FATAL_ERROR "the two rows differ or did not finish:\n${ra}\n${rb}")
+endif()
+# trade.csv: each of a's figures once more for c, the same
+file(READ ${WORK}/out/trade.csv text)
+string(REPLACE ";" "," text "${text}")  # a row's status holds "; " (a list separator here)
+string(REPLACE "\n" ";" trade "${text}")
+list(FILTER trade INCLUDE REGEX "^sph,")
+list(LENGTH trade n_all)
+set(once ${trade})
+list(REMOVE_DUPLICATES once)
+list(LENGTH once n_once)
+math(EXPR twice "2 * ${n_once}")
+if(n_once EQUAL 0 OR NOT n_all EQUAL twice)
+  message(FATAL_ERROR "trade.csv: ${n_all} rows, ${n_once} distinct; expected each row twice:\n${trade}")
 endif()
 execute_process(COMMAND ${STUDY} --plan ${WORK}/plan.toml --out ${WORK}/out
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

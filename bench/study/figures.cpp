@@ -71,7 +71,7 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
 std::string pct(double e) { return str("{:.2f} %", 100. * e); }
 
 void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream& conv, std::ostringstream& cost,
-              const fs::path& out, double planned_s, double spent_s, const std::string& cores) {
+              const fs::path& out, double planned_s, double spent_s, const std::string& sharing) {
   std::ostringstream o;
   o << "# The speed/accuracy study\n\n";
   int counts[6] = {0, 0, 0, 0, 0, 0};
@@ -85,7 +85,7 @@ void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream&
     << "an earlier call cost nothing). Outcomes: " << counts[0] << " ok, " << counts[1] << " failed on a check, "
     << counts[2] << " refused by the scene, " << counts[3] << " hung, " << counts[4] << " skipped (over budget), "
     << counts[5] << " not run. CT is the wall-clock time of each solver command (its mesh and set-up included), "
-    << cores << ".\n\n";
+    << sharing << ".\n\n";
   o << "Errors: `peak` = field peak at 0.84 h0/c0 / p_J - 1; `bed_plateau`, `bed_relief` = RMS of the bed probe "
        "minus the acoustic series over 0.1-0.9 and 1.05-1.4 h0/c0 (each run's own c0), over p_J; `impulse_bed` = "
        "bed-probe impulse over 0-0.01 s / P(y) - 1 (P, Cooker-Peregrine, is the incompressible limit: over 0.01 "

@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     std::mutex print;
+    static const std::string kSweepFailed = "the sweep failed at an earlier value";
     double done_est = 0.;
     int made = 0;
     // A run made once for several of the plan's (same_as) waits for the first.
@@ -141,13 +142,20 @@ int main(int argc, char** argv) {
     std::vector<std::size_t> job_of(p.runs.size(), links.size());
     for (std::size_t j = 0; j < links.size(); ++j) job_of[links[j].run] = j;
     // A run is measured as soon as it ends, on the core its solver leaves,
-    // one at a time (the HDF5 library is not thread-safe).
+    // one at a time (the HDF5 library is not thread-safe); a run made once
+    // for two of the plan's is read once.
     std::mutex measuring;
     std::vector<char> measured(p.runs.size(), 0);
     const auto measure_run = [&](std::size_t k) {
       const std::lock_guard g(measuring);
       measured[k] = 1;
       if (M[k].outcome.state != "ok" || p.runs[k].kind == "stability") return;
+      if (const auto f = p.runs[k].same_as; f && measured[*f] && M[*f].outcome.state == "ok" &&
+                                            p.runs[*f].kind != "stability" && p.runs[*f].term == p.runs[k].term) {
+        M[k].metrics = M[*f].metrics;
+        M[k].measure_error = M[*f].measure_error;
+        return;
+      }
       try {
         M[k].metrics = measure(p.runs[k]);
       } catch (const std::exception& e) {
@@ -165,9 +173,9 @@ int main(int argc, char** argv) {
         if (before) {
           const auto& st = M[*before].outcome.state;
           const bool failed_before = st == "failed" || st == "hung" || st == "refused" ||
-                                     (st == "not run" && !M[*before].outcome.detail.empty());
+                                     (st == "not run" && M[*before].outcome.detail == kSweepFailed);
           if (failed_before && M[k].outcome.state != "refused") {
-            M[k].outcome = {"not run", 0., "the sweep failed at an earlier value"};
+            M[k].outcome = {"not run", 0., kSweepFailed};
             return;
           }
         }
@@ -209,7 +217,7 @@ int main(int argc, char** argv) {
       std::printf("study: interrupted; the runs done are kept for the next call\n");
       return impact::kExitFailed;
     }
-    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double spent = elapsed();
 
     // Metrics of every finished run not measured as it ended (those kept from an earlier call).
     for (std::size_t k = 0; k < p.runs.size(); ++k)

@@ -154,6 +154,6 @@ void figures(const Plan& p, const std::vector<Measured>& M, const fs::path& out)
 /// study.md: the budget, the trade, the orders, the cost and the stability map.
 void study_md(const Plan& p, const std::vector<Measured>& M, std::ostringstream& conv, std::ostringstream& cost,
               const fs::path& out, double planned_s, double spent_s,
-              const std::string& cores);
+              const std::string& sharing);
 
 }  // namespace impact::study
