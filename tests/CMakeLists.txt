@@ -18,7 +18,8 @@ add_executable(test_sph_core test_kernel.cpp test_cell_list.cpp test_eos.cpp)
 target_link_libraries(test_sph_core PRIVATE impact::sph GTest::gtest_main impact::warnings)
 gtest_discover_tests(test_sph_core PROPERTIES LABELS unit)
 
-add_executable(test_sph_terms test_sph_terms.cpp test_sph_checks.cpp test_sph_shifting.cpp test_sph_rates.cpp)
+add_executable(test_sph_terms test_sph_terms.cpp test_sph_checks.cpp test_sph_shifting.cpp test_sph_rates.cpp
+               test_sph_gradients.cpp)
 target_link_libraries(test_sph_terms PRIVATE impact::sph impact::compare impact::h5 GTest::gtest_main
   impact::warnings)
 target_compile_definitions(test_sph_terms PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -32,6 +32,7 @@ struct Set {
   std::vector<Real> x, y, nx, ny;
   std::vector<Kind> kind;
   std::vector<PairSide> sides;
+  std::vector<PairGrad> grads;  ///< random, for the terms that read them
 };
 
 Set random_set(unsigned seed) {
@@ -56,6 +57,11 @@ Set random_set(unsigned seed) {
       p.vol = p.mass / p.rho;
       p.prr = kC0 * kC0 * (p.rho - kRho0) / (p.rho * p.rho);
       s.sides.push_back(p);
+      std::uniform_real_distribution<Real> grad(-1., 1.);
+      const PairGrad g{static_cast<PairReal>(3e4 * grad(rng)), static_cast<PairReal>(3e4 * grad(rng)),
+                       static_cast<PairReal>(20. * grad(rng)), static_cast<PairReal>(20. * grad(rng)),
+                       static_cast<PairReal>(20. * grad(rng)), static_cast<PairReal>(20. * grad(rng))};
+      s.grads.push_back(g);
     }
   }
   return s;
@@ -71,7 +77,17 @@ struct AllTerms {
   Viscosity viscosity{static_cast<PairReal>(19.6 * 1e-3), static_cast<PairReal>(0.01 * 4. * kD0 * kD0)};
   RiemannDissipation riemann{static_cast<PairReal>(kC0), static_cast<PairReal>(3. / kC0)};
   LennardJones lj{static_cast<PairReal>(5. * kG * 0.4), static_cast<PairReal>(kD0), 12, 6};
+  RiemannContinuityLinear riemann_continuity_linear{riemann_continuity};
+  RiemannDissipationLinear riemann_linear{riemann};
 };
+
+/// A term as the pass calls it: with the pair's gradients where it reads them.
+template <class T>
+void apply_term(const T& t, const PairSide& a, const PairSide& b, const PairGrad& ga, const PairGrad& gb,
+                const PairGeom& g, PairSum& s) {
+  if constexpr (reads_gradients<T>) t(a, b, ga, gb, g, s);
+  else t(a, b, g, s);
+}
 
 /// Every pair {a, b} closer than the support, a < b, each term applied to it
 /// as the pass applies it (the wall side mirrored from the water side where
@@ -102,7 +118,7 @@ Rates brute_force(const Set& s, const Wall& wall, const Kernel& W, const Terms&.
       g.a_fluid = fa;
       g.b_fluid = fb;
       PairSum sum;
-      (terms(A, B, g, sum), ...);
+      (apply_term(terms, A, B, s.grads[a], s.grads[b], g, sum), ...);
       const Real ca = B.mass * sum.q * g.F + sum.f_a, cb = A.mass * sum.q * g.F + sum.f_b;
       const Real z = time_step_rate(g);
       out[a].dlr += sum.dlr_a;
@@ -142,7 +158,8 @@ void expect_pass_is_brute_force(const Set& s, const Wall& wall, Real h_over_d0, 
   cells.build(s.x, s.y, W.support());
   Rates got(n);
   std::vector<Real> r2min(n);
-  const RatesVisitor v(wall, s.sides.data(), s.kind.data(), W, got, r2min.data(), NoShiftSums{}, terms...);
+  RatesVisitor v(wall, s.sides.data(), s.kind.data(), W, got, r2min.data(), NoShiftSums{}, terms...);
+  v.set_gradients(s.grads.data());
   const std::uint64_t pairs = cells.for_each_pair(s.x.data(), s.y.data(), W.support(), 2, v);
   const Rates want = brute_force(s, wall, W, terms...);
   const Rate m = scale_of(want);
@@ -195,6 +212,21 @@ TEST(RatesPass, MirrorWallIsTheBruteForce) {
     SCOPED_TRACE(h);
     expect_pass_is_brute_force(s, wall, h, KernelShape::wendland_c2, t.continuity, t.pressure,
                                t.diffusion, t.riemann_continuity, t.viscosity, t.riemann);
+  }
+}
+
+// The Riemann terms on reconstructed jumps read each pair's gradients, on
+// either wall: the batches gather the neighbours' gradients as the sides.
+TEST(RatesPass, ReconstructedRiemannTermsAreTheBruteForce) {
+  const Set s = random_set(5);
+  const AllTerms t;
+  const MirrorWall wall{s.nx.data(), s.ny.data(), kG, 1. / (kC0 * kC0), -1e5};
+  for (const Real h : {1.3, 2.5}) {
+    SCOPED_TRACE(h);
+    expect_pass_is_brute_force(s, wall, h, KernelShape::wendland_c2, t.continuity, t.pressure,
+                               t.riemann_continuity_linear, t.viscosity, t.riemann_linear);
+    expect_pass_is_brute_force(s, SharedWall{}, h, KernelShape::wendland_c2, t.continuity, t.pressure,
+                               t.riemann_continuity_linear, t.viscosity, t.riemann_linear);
   }
 }
 

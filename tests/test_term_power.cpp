@@ -133,12 +133,15 @@ TEST(TermPower, DissipativeTermsTakeEnergy) {
     s.sph.front = scene::Front::riemann;
     s.sph.riemann_eta = 3.;
     s.sph.riemann_continuity = true;
-    Solver S(s, patch(24, ny, 0., 2e3, seed), periodic(ny));
-    const auto w = by_name(S.term_power());
-    ASSERT_EQ(w.size(), 6u);
-    for (const char* t : {"viscosity", "Riemann dissipation", "density diffusion", "Riemann continuity"}) {
-      std::printf("seed %u: %s %.6e W/m\n", seed, t, w.at(t));
-      EXPECT_LT(w.at(t), 0.) << t;
+    for (const bool rec : {false, true}) {  // the Riemann terms on plain and on reconstructed jumps
+      s.sph.riemann_reconstruction = rec;
+      Solver S(s, patch(24, ny, 0., 2e3, seed), periodic(ny));
+      const auto w = by_name(S.term_power());
+      ASSERT_EQ(w.size(), 6u);
+      for (const char* t : {"viscosity", "Riemann dissipation", "density diffusion", "Riemann continuity"}) {
+        std::printf("seed %u%s: %s %.6e W/m\n", seed, rec ? ", reconstructed" : "", t, w.at(t));
+        EXPECT_LT(w.at(t), 0.) << t;
+      }
     }
   }
 }
@@ -147,18 +150,24 @@ TEST(TermPower, DissipativeTermsTakeEnergy) {
 // energy rate of the solver's rates, and to the energy change over a short
 // step (the predictor-corrector's change against the trapezoid of the
 // powers, which differ at second order in the step).
-class TermPowerBudget : public ::testing::TestWithParam<scene::Boundary> {
+struct BudgetCase {
+  scene::Boundary boundary;
+  bool reconstruction;  ///< [sph] riemann_reconstruction
+};
+
+class TermPowerBudget : public ::testing::TestWithParam<BudgetCase> {
  protected:
   static constexpr double kW = 0.3, kH = 0.2, kG = 9.81, kRho0 = 1000.;
 
-  static Solver layer(scene::Boundary boundary) {
+  static Solver layer(BudgetCase c) {
     auto s = bare();
     s.physics.gravity = s.physics.viscosity = s.physics.density_diffusion = s.physics.lennard_jones = true;
     s.sph.diffusion_hydrostatic = true;
     s.sph.front = scene::Front::riemann;
     s.sph.riemann_continuity = true;
     s.sph.lj_D = 5. * kG * kH;
-    s.sph.boundary = boundary;
+    s.sph.boundary = c.boundary;
+    s.sph.riemann_reconstruction = c.reconstruction;
     const Tait eos(kRho0, kC0, 7.);
     auto hydro = [](double y) { return y < kH ? kRho0 * kG * (kH - y) : 0.; };
     Particles P;
@@ -191,8 +200,8 @@ class TermPowerBudget : public ::testing::TestWithParam<scene::Boundary> {
   };
 
   /// One step of dt from the layer.
-  static StepCheck step_check(scene::Boundary boundary, double dt) {
-    Solver S = layer(boundary);
+  static StepCheck step_check(BudgetCase c, double dt) {
+    Solver S = layer(c);
     const auto& w0 = S.term_power();
     const double p0 = total(w0, true), q0 = total(w0, false);
     const Energy e0 = energy(S.particles(), S.eos(), S.gravity());
@@ -231,8 +240,8 @@ TEST_P(TermPowerBudget, PowersAddUpToTheEnergyRate) {
     rate += mech + el;
     scale += std::abs(mech) + std::abs(el);
   }
-  std::printf("%s: sum of term powers %.9e W/m, energy rate of the rates %.9e W/m\n",
-              scene::to_string(GetParam()), p0, rate);
+  std::printf("%s%s: sum of term powers %.9e W/m, energy rate of the rates %.9e W/m\n",
+              scene::to_string(GetParam().boundary), GetParam().reconstruction ? ", reconstructed" : "", p0, rate);
   EXPECT_LT(std::abs(p0 - rate), 1e-12 * scale);
 
   // A short step (the CFL step is about 6e-5 s): the energy change matches
@@ -245,6 +254,11 @@ TEST_P(TermPowerBudget, PowersAddUpToTheEnergyRate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Boundaries, TermPowerBudget,
-                         ::testing::Values(scene::Boundary::paper, scene::Boundary::adami,
-                                           scene::Boundary::riemann),
-                         [](const auto& p) { return std::string(scene::to_string(p.param)); });
+                         ::testing::Values(BudgetCase{scene::Boundary::paper, false},
+                                           BudgetCase{scene::Boundary::adami, false},
+                                           BudgetCase{scene::Boundary::riemann, false},
+                                           BudgetCase{scene::Boundary::riemann, true}),
+                         [](const auto& p) {
+                           return std::string(scene::to_string(p.param.boundary)) +
+                                  (p.param.reconstruction ? "_reconstructed" : "");
+                         });

@@ -308,6 +308,9 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami, Boundary::riemann});
     r.get("riemann_continuity", s.sph.riemann_continuity);
     r.choice("front", s.sph.front, {Front::none, Front::riemann});
+    if (r.get("riemann_reconstruction", s.sph.riemann_reconstruction) && s.sph.riemann_reconstruction &&
+        s.sph.front != Front::riemann && !s.sph.riemann_continuity)
+      r.fail("riemann_reconstruction", "selects nothing without front = \"riemann\" or riemann_continuity = true");
     r.choice("kernel", s.sph.kernel, {SmoothingKernel::cubic_spline, SmoothingKernel::wendland});
     if (r.choice("shifting_scope", s.sph.shifting_scope, {ShiftingScope::tension, ShiftingScope::all}) &&
         !s.physics.shifting)

@@ -33,8 +33,9 @@ enum TermBit : int {
   kShiftSums = 16,
   kRiemannContinuity = 32,
   kMirrorWall = 64,  // not a term: the Riemann wall's state per pair ([sph] boundary = "riemann")
+  kReconstruct = 128,  // the Riemann terms on reconstructed jumps ([sph] riemann_reconstruction)
 };
-constexpr std::size_t kPasses = 128;
+constexpr std::size_t kPasses = 256;
 
 /// The term when the scene asks for it, else `Off`.
 template <bool On, class T>
@@ -43,6 +44,15 @@ auto term_if(const T& term) {
   else return Off{};
 }
 }  // namespace
+
+template <std::size_t I>
+constexpr Solver::PairPass Solver::pass_entry() {
+  constexpr int m = static_cast<int>(I);
+  // the reconstruction acts on the Riemann terms only: a scene without them
+  // cannot ask for it (scene::validate), and no pass is made for it
+  if constexpr ((m & kReconstruct) != 0 && (m & (kRiemann | kRiemannContinuity)) == 0) return nullptr;
+  else return &Solver::pair_pass<m>;
+}
 
 Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
     : scene_((scene::validate(s), s)),  // a scene built or changed in code is checked as a file's is
@@ -80,7 +90,8 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
                    (s.physics.lennard_jones ? kLennardJones : 0) |
                    (s.sph.front == scene::Front::riemann ? kRiemann : 0) |
                    (s.sph.riemann_continuity ? kRiemannContinuity : 0) |
-                   (s.sph.boundary == scene::Boundary::riemann ? kMirrorWall : 0);
+                   (s.sph.boundary == scene::Boundary::riemann ? kMirrorWall : 0) |
+                   (s.sph.riemann_reconstruction ? kReconstruct : 0);
   pass_ = table[static_cast<std::size_t>(mask)];
   // The shifting's sums ride on the corrector's pass when every particle is
   // shifted; in tension only, shift() gathers them for those particles alone.
@@ -101,6 +112,10 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   r2min_.reserve(cap);
   fluid_.reserve(cap);
   if (s.physics.shifting) shift_sums_.reserve(cap);
+  if (s.sph.riemann_reconstruction) {
+    grad_sums_.reserve(cap);
+    grads_.reserve(cap);
+  }
   if (s.physics.shifting && s.sph.shifting_scope == scene::ShiftingScope::all) near_surface_.reserve(cap);
   dt_floor_ = s.checks.dt_min * s.sph_dt_estimate();
   rebuild();
@@ -113,6 +128,10 @@ void Solver::rebuild() {
   sides_.resize(n);
   r2min_.assign(n, std::numeric_limits<Real>::infinity());
   if (scene_.physics.shifting) shift_sums_.resize(n);
+  if (scene_.sph.riemann_reconstruction) {
+    grad_sums_.resize(n);
+    grads_.resize(n);
+  }
   if (scene_.physics.shifting && scene_.sph.shifting_scope == scene::ShiftingScope::all) near_surface_.resize(n);
   const Real skin = opt_.skin_over_h * W_.h();
   cells_.build(P_.x, P_.y, W_.support() + skin, opt_.periodic);
@@ -182,6 +201,19 @@ void Solver::refresh_state() {
   refresh_wall();
 }
 
+void Solver::gradients() {
+  const auto n = static_cast<std::ptrdiff_t>(P_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) grad_sums_[static_cast<std::size_t>(i)] = GradSum{};
+  pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_,
+                            GradientVisitor(sides_.data(), P_.kind.data(), W_, grad_sums_.data()));
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    grads_[k] = GradientVisitor::solve(grad_sums_[k], kGradMinDet);
+  }
+}
+
 /// One pass over the pairs with continuity (2a) and pressure (2b) always,
 /// and the terms of `Mask`.
 template <int Mask>
@@ -196,13 +228,23 @@ std::uint64_t Solver::pair_pass(Rates& out) {
     wall.nx = P_.nx.data();
     wall.ny = P_.ny.data();
   }
-  const RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, out, r2min_.data(), shift, Continuity{},
-                       PressureGradient{},
-                       term_if<(Mask & kDiffusion) != 0>(diffusion_),
-                       term_if<(Mask & kRiemannContinuity) != 0>(riemann_continuity_),
-                       term_if<(Mask & kViscosity) != 0>(viscosity_),
-                       term_if<(Mask & kRiemann) != 0>(riemann_),
-                       term_if<(Mask & kLennardJones) != 0>(lennard_jones_));
+  constexpr bool rec = (Mask & kReconstruct) != 0;
+  auto continuity_riemann = [&] {
+    if constexpr (rec) return RiemannContinuityLinear{riemann_continuity_};
+    else return riemann_continuity_;
+  };
+  auto dissipation_riemann = [&] {
+    if constexpr (rec) return RiemannDissipationLinear{riemann_};
+    else return riemann_;
+  };
+  RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, out, r2min_.data(), shift, Continuity{},
+                 PressureGradient{},
+                 term_if<(Mask & kDiffusion) != 0>(diffusion_),
+                 term_if<(Mask & kRiemannContinuity) != 0>(continuity_riemann()),
+                 term_if<(Mask & kViscosity) != 0>(viscosity_),
+                 term_if<(Mask & kRiemann) != 0>(dissipation_riemann()),
+                 term_if<(Mask & kLennardJones) != 0>(lennard_jones_));
+  if constexpr (rec) v.set_gradients(grads_.data());
   return pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
 }
 
@@ -216,6 +258,7 @@ Real Solver::rates(Rates& out, bool corrector) {
     if (P_.kind[i] == Kind::fluid) out[i].ay = -g_;
     if (sums) shift_sums_[static_cast<std::size_t>(i)] = ShiftSum{};
   }
+  if (scene_.sph.riemann_reconstruction) gradients();
   pairs_ += (this->*(sums ? pass_shift_ : pass_))(out);
   if (corrector) return std::numeric_limits<Real>::infinity();  // its step is never used
   const Real h = W_.h();

@@ -27,8 +27,9 @@ const std::vector<TermPower>& Solver::term_power() {
   auto power_of = [&](const auto& term) {
     term_rates_.assign(n, Rate{});
     auto pass = [&](const auto& wall) {
-      const RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, term_rates_, term_r2min_.data(),
-                           NoShiftSums{}, term);
+      RatesVisitor v(wall, sides_.data(), P_.kind.data(), W_, term_rates_, term_r2min_.data(), NoShiftSums{},
+                     term);
+      v.set_gradients(grads_.data());
       pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_, v);
     };
     if (scene_.sph.boundary == scene::Boundary::riemann) {  // the wall's state per pair, as the solver's pass
@@ -56,12 +57,16 @@ const std::vector<TermPower>& Solver::term_power() {
 
   // The terms of the solver's pass, switched on as the constructor's mask
   // switches them: one line per term.
+  const bool rec = scene_.sph.riemann_reconstruction;
+  if (rec) gradients();  // of the current state, as the solver's pass reads them
   add("continuity", true, Continuity{});
   add("pressure", true, PressureGradient{});
   add("density diffusion", scene_.physics.density_diffusion, diffusion_);
-  add("Riemann continuity", scene_.sph.riemann_continuity, riemann_continuity_);
+  if (rec) add("Riemann continuity", scene_.sph.riemann_continuity, RiemannContinuityLinear{riemann_continuity_});
+  else add("Riemann continuity", scene_.sph.riemann_continuity, riemann_continuity_);
   add("viscosity", scene_.physics.viscosity, viscosity_);
-  add("Riemann dissipation", scene_.sph.front == scene::Front::riemann, riemann_);
+  if (rec) add("Riemann dissipation", scene_.sph.front == scene::Front::riemann, RiemannDissipationLinear{riemann_});
+  else add("Riemann dissipation", scene_.sph.front == scene::Front::riemann, riemann_);
   add("Lennard-Jones", scene_.physics.lennard_jones, lennard_jones_);
 
   if (g_ != 0.) {  // rates() adds -g to the fluid's ay

@@ -146,6 +146,11 @@ struct Sph {
   /// unlimited: a diffusion of the pressure jump of each pair (its hydrostatic
   /// part removed with diffusion_hydrostatic).
   bool riemann_continuity = false;
+  /// The Riemann terms (front = "riemann", riemann_continuity) on the pair's
+  /// states reconstructed to its midpoint from renormalised gradients of
+  /// pressure and velocity (linear, unlimited): no dissipation in a linear
+  /// field, the hydrostatic one included.
+  bool riemann_reconstruction = false;
   int threads = 0;          ///< OpenMP threads; 0: `sph run` takes the cores free when it starts (at least 1)
 };
 

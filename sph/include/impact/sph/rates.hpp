@@ -115,6 +115,7 @@ template <class Wall, class Shift, class... Terms>
 class RatesVisitor {
   static constexpr bool kWallPairsApart = Wall::mirrors || (acts_on_wall_pairs_only<Terms> || ...);
   static constexpr bool kShiftSums = !std::is_same_v<Shift, NoShiftSums>;
+  static constexpr bool kGrads = (reads_gradients<Terms> || ...);
 
  public:
   /// Pairs per batch: about the pairs of one particle at h = 2 d0.
@@ -133,6 +134,20 @@ class RatesVisitor {
     requires std::is_same_v<Wall, SharedWall>
       : RatesVisitor(SharedWall{}, sides, kind, W, out, r2min, shift, terms...) {}
 
+  /// The particles' gradients (`GradientVisitor`), for the terms that read them.
+  void set_gradients(const PairGrad* grads) noexcept { grads_ = grads; }
+
+  /// The neighbours' gradients in a batch, where a term reads them.
+  struct GradBatch {
+    alignas(64) PairReal px[kBatch];
+    alignas(64) PairReal py[kBatch];
+    alignas(64) PairReal ux[kBatch];
+    alignas(64) PairReal uy[kBatch];
+    alignas(64) PairReal vx[kBatch];
+    alignas(64) PairReal vy[kBatch];
+  };
+  struct NoGradBatch {};
+
   /// The pairs of a batch: the neighbour, r_ab, and the neighbour's side, one array per field.
   struct Batch {
     int n = 0;
@@ -149,6 +164,7 @@ class RatesVisitor {
     alignas(64) PairReal vol[kBatch];
     alignas(64) PairReal prr[kBatch];
     alignas(64) bool fluid[kBatch];
+    [[no_unique_address]] std::conditional_t<kGrads, GradBatch, NoGradBatch> grad;
   };
 
   struct Acc {
@@ -158,6 +174,7 @@ class RatesVisitor {
     Real r2min;
     typename Shift::Acc shift;
     std::int32_t i;
+    [[no_unique_address]] std::conditional_t<kGrads, PairGrad, NoGradBatch> ga;
     Batch batch;
   };
 
@@ -168,6 +185,7 @@ class RatesVisitor {
     acc.r2min = std::numeric_limits<Real>::infinity();
     acc.shift = {};
     acc.i = i;
+    if constexpr (kGrads) acc.ga = grads_[i];
     return acc;
   }
 
@@ -197,6 +215,15 @@ class RatesVisitor {
     B.vol[k] = b.vol;
     B.prr[k] = b.prr;
     B.fluid[k] = b_fluid;
+    if constexpr (kGrads) {
+      const PairGrad& gb = grads_[j];
+      B.grad.px[k] = gb.px;
+      B.grad.py[k] = gb.py;
+      B.grad.ux[k] = gb.ux;
+      B.grad.uy[k] = gb.uy;
+      B.grad.vx[k] = gb.vx;
+      B.grad.vy[k] = gb.vy;
+    }
     if (++B.n == kBatch) flush(acc);
   }
 
@@ -250,7 +277,8 @@ class RatesVisitor {
              Real r2) const noexcept {
     const PairGeom g = geometry(W_, a, b, acc.fluid, b_fluid, rx, ry, r2);
     PairSum s;
-    std::apply([&](const auto&... t) { (t(a, b, g, s), ...); }, terms_);
+    const PairGrad none{};  // a pair visited on its own holds a boundary particle: plain jumps
+    std::apply([&](const auto&... t) { (call(t, a, b, none, none, g, s), ...); }, terms_);
     const Real ca = b.mass * s.q * g.F + s.f_a;
     const Real cb = a.mass * s.q * g.F + s.f_b;
     const Real z = time_step_rate(g);
@@ -282,6 +310,8 @@ class RatesVisitor {
     const bool a_fluid = acc.fluid;
     const Kernel W = W_;
     const auto terms = terms_;
+    [[maybe_unused]] PairGrad ga{};
+    if constexpr (kGrads) ga = acc.ga;
 #pragma GCC ivdep
     for (int k = 0; k < n; ++k) {
       PairSide b;
@@ -295,7 +325,16 @@ class RatesVisitor {
       b.prr = B.prr[k];
       const PairGeom g = geometry(W, a, b, a_fluid, B.fluid[k], B.rx[k], B.ry[k], B.r2[k]);
       PairSum s;
-      std::apply([&](const auto&... t) { (batch_term(t, a, b, g, s), ...); }, terms);
+      PairGrad gb{};
+      if constexpr (kGrads) {
+        gb.px = B.grad.px[k];
+        gb.py = B.grad.py[k];
+        gb.ux = B.grad.ux[k];
+        gb.uy = B.grad.uy[k];
+        gb.vx = B.grad.vx[k];
+        gb.vy = B.grad.vy[k];
+      }
+      std::apply([&](const auto&... t) { (batch_term(t, a, b, ga, gb, g, s), ...); }, terms);
       ca[k] = b.mass * s.q * g.F + s.f_a;
       cb[k] = a.mass * s.q * g.F + s.f_b;
       dlr_a[k] = s.dlr_a;
@@ -354,8 +393,16 @@ class RatesVisitor {
   /// A term of a batch's pair: every term but the wall-only ones, which
   /// have only pairs visited on their own to act on.
   template <class T>
-  static void batch_term(const T& t, const PairSide& a, const PairSide& b, const PairGeom& g, PairSum& s) noexcept {
-    if constexpr (!acts_on_wall_pairs_only<T>) t(a, b, g, s);
+  [[gnu::always_inline]] static void batch_term(const T& t, const PairSide& a, const PairSide& b, const PairGrad& ga,
+                                                const PairGrad& gb, const PairGeom& g, PairSum& s) noexcept {
+    if constexpr (!acts_on_wall_pairs_only<T>) call(t, a, b, ga, gb, g, s);
+  }
+  /// A term with the gradients where it reads them.
+  template <class T>
+  [[gnu::always_inline]] static void call(const T& t, const PairSide& a, const PairSide& b, const PairGrad& ga,
+                                          const PairGrad& gb, const PairGeom& g, PairSum& s) noexcept {
+    if constexpr (reads_gradients<T>) t(a, b, ga, gb, g, s);
+    else t(a, b, g, s);
   }
 
   Wall wall_;
@@ -366,6 +413,7 @@ class RatesVisitor {
   Real* r2min_;
   Shift shift_;
   std::tuple<Terms...> terms_;
+  const PairGrad* grads_ = nullptr;
 };
 
 template <class Shift, class... Terms>

@@ -19,6 +19,7 @@
 #include "impact/sph/adami_wall.hpp"
 #include "impact/sph/cell_list.hpp"
 #include "impact/sph/eos.hpp"
+#include "impact/sph/gradients.hpp"
 #include "impact/sph/inflow.hpp"
 #include "impact/sph/integrator.hpp"
 #include "impact/sph/kernel.hpp"
@@ -134,8 +135,12 @@ class Solver {
   std::uint64_t pair_pass(Rates& out);
   template <std::size_t... I>
   static constexpr std::array<PairPass, sizeof...(I)> pass_table(std::index_sequence<I...>) {
-    return {&Solver::pair_pass<static_cast<int>(I)>...};
+    return {pass_entry<I>()...};
   }
+  template <std::size_t I>
+  static constexpr PairPass pass_entry();  // the pass of mask I, or none for a mask no scene selects
+  void gradients();  // grads_ of the current state ([sph] riemann_reconstruction)
+  static constexpr Real kGradMinDet = 0.05;  // det M below which a particle's gradients are zero
   [[nodiscard]] bool evolves(Kind k) const noexcept { return k == Kind::fluid || boundary_evolves_; }
 
   scene::Scene scene_;
@@ -183,6 +188,8 @@ class Solver {
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
   std::vector<Real> r2min_;          // squared distance to the nearest listed neighbour (checks)
   std::vector<ShiftSum> shift_sums_;  // [physics] shifting
+  std::vector<GradSum> grad_sums_;    // [sph] riemann_reconstruction: the gradients' sums
+  std::vector<PairGrad> grads_;       // and the gradients
   bool shift_all_ = false;  // [sph] shifting_scope = "all": the sums ride on the corrector's pass
   std::vector<std::uint8_t> near_surface_;  // shifting_scope all: near a free surface (NearSurface)
 };

@@ -150,6 +150,65 @@ struct RiemannContinuity {
   }
 };
 
+/// \brief The renormalised gradients of one particle's pressure and velocity
+///        (`GradientVisitor`), which the reconstructed Riemann terms read:
+///        zero where the particle has too few neighbours to form them.
+struct PairGrad {
+  PairReal px = PairReal(0.), py = PairReal(0.);  ///< grad p [Pa/m]
+  PairReal ux = PairReal(0.), uy = PairReal(0.);  ///< grad u [1/s]
+  PairReal vx = PairReal(0.), vy = PairReal(0.);  ///< grad v [1/s]
+};
+
+/// Whether a term reads the pair's gradients (`PairGrad`): it is called as
+/// t(a, b, grad_a, grad_b, geometry, sum).
+template <class T>
+inline constexpr bool reads_gradients = requires { requires T::reads_gradients; };
+
+/// \brief The two Riemann terms with the pair's states reconstructed to its
+///        midpoint from each side's gradient (a MUSCL-type linear
+///        reconstruction, unlimited; the jumps of Antuono et al.'s delta-SPH
+///        diffusion): the pressure jump
+///          p_L - p_R = (p_a - p_b) - (grad p_a + grad p_b) . r_ab / 2
+///        and the velocity jump
+///          (v_L - v_R) . r_ab = (v_a - v_b) . r_ab - r_ab . (grad v_a + grad v_b) r_ab / 2,
+///        both zero in a linear field, so that a smooth flow (a wave, the
+///        hydrostatic column) is not dissipated and a particle-scale mode is.
+///        A pair of a fluid and a boundary particle keeps the plain jumps
+///        (the continuity term's hydrostatic part removed as without the
+///        reconstruction).
+struct RiemannContinuityLinear {
+  static constexpr bool reads_gradients = true;
+  RiemannContinuity plain;
+
+  void operator()(const PairSide& a, const PairSide& b, const PairGrad& ga, const PairGrad& gb, const PairGeom& g,
+                  PairSum& s) const noexcept {
+    const bool both = g.a_fluid && g.b_fluid;
+    const PairReal lin = PairReal(0.5) * ((ga.px + gb.px) * g.rx + (ga.py + gb.py) * g.ry);
+    const PairReal dp = (a.p() - b.p()) - (both ? lin : -plain.rho0_g * g.ry);  // antisymmetric in a, b
+    const PairReal w = PairReal(2.) * dp * g.r * g.F * plain.inv_c0 / (a.rho + b.rho);
+    s.dlr_a += b.vol * w;
+    s.dlr_b -= a.vol * w;
+  }
+};
+
+/// \brief `RiemannDissipation` on the reconstructed velocity jump
+///        (`RiemannContinuityLinear`).
+struct RiemannDissipationLinear {
+  static constexpr bool reads_gradients = true;
+  RiemannDissipation plain;
+
+  void operator()(const PairSide& a, const PairSide& b, const PairGrad& ga, const PairGrad& gb, const PairGeom& g,
+                  PairSum& s) const noexcept {
+    const bool both = g.a_fluid && g.b_fluid;
+    const PairReal rgr = g.rx * ((ga.ux + gb.ux) * g.rx + (ga.uy + gb.uy) * g.ry) +
+                         g.ry * ((ga.vx + gb.vx) * g.rx + (ga.vy + gb.vy) * g.ry);
+    const PairReal vdotr = g.vdotr - (both ? PairReal(0.5) * rgr : PairReal(0.));
+    const PairReal dU = std::max(-vdotr * g.inv_r, PairReal(0.));
+    const PairReal beta = std::min(plain.eta_c0 * dU, PairReal(1.));
+    s.q -= PairReal(0.5) * beta * plain.c0 * dU * (a.inv_rho + b.inv_rho);
+  }
+};
+
 /// \brief Lennard-Jones repulsion of Monaghan (1994), eq. (9), on a fluid
 ///        particle from a boundary particle closer than d0, as an acceleration:
 ///        f = D ((d0 / r)^p1 - (d0 / r)^p2) r_fb / r^2 (the paper prints a unit
