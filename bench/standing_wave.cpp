@@ -27,7 +27,9 @@
 ///    steps, integrated in time, per term; it closes when the change of the
 ///    total energy equals the sum of the terms' work (gravity's is the
 ///    potential energy's loss), and the residual is what the time integrator
-///    (and the particle shifting, which is no term) did;
+///    (and the particle shifting, which is no term) did; each term's work is
+///    split by where its particles are: within 2h of a side wall, else of the
+///    fitted free surface, else of the bed, else the bulk;
 ///  - with --still, the same scheme on the still tank (a = 0) for the same
 ///    time: its largest kinetic energy as a fraction of the wave's energy, the
 ///    scheme's spurious motion against the signal;
@@ -40,6 +42,7 @@
 /// peaks' figure of the wave run.
 #include <fmt/format.h>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,6 +69,11 @@ namespace {
 constexpr double kLength = 1.0, kDepth = 0.5, kAmplitude = 0.02, kD0 = 0.01;
 constexpr int kGauges = 41;            // surface heights across the tank for the mode fit
 constexpr int kSamplesPerPeriod = 200;  // observables sampled this often
+/// Where a particle's power is tallied: within 2h of a side wall, else of the
+/// free surface (the fitted mode's), else of the bed, else the bulk.
+enum Region : std::uint8_t { kSideWalls, kSurface, kBed, kBulk };
+constexpr int kRegions = 4;
+static_assert(kRegions == impact::sph::TermPower::kRegions);
 
 /// The tank: water 0 <= x <= kLength under the surface H + a cos(k x) at rest
 /// with its hydrostatic pressure below that surface; bed and two walls of
@@ -96,7 +104,7 @@ Particles tank(const scene::Scene& c, double amplitude) {
 /// a constant, over gauges x_i: the mode's amplitude.
 class ModeFit {
  public:
-  ModeFit(double k, double h_gauge) : h_(h_gauge) {
+  ModeFit(double k, double h_gauge) : k_(k), h_(h_gauge) {
     // gauges clear of the walls by the gauge's support 2 h
     const double x0 = 2. * h_gauge, x1 = kLength - 2. * h_gauge;
     for (int i = 0; i < kGauges; ++i) {
@@ -107,6 +115,7 @@ class ModeFit {
     }
     det_ = kGauges * scc_ - sc_ * sc_;
   }
+  [[nodiscard]] double k() const noexcept { return k_; }
   [[nodiscard]] double amplitude(const Particles& P) const {
     double sy = 0., scy = 0.;
     for (int i = 0; i < kGauges; ++i) {
@@ -118,7 +127,7 @@ class ModeFit {
   }
 
  private:
-  double h_;
+  double k_, h_;
   double x_[kGauges] = {}, c_[kGauges] = {};
   double sc_ = 0., scc_ = 0., det_ = 1.;
 };
@@ -140,6 +149,7 @@ struct Run {
   std::vector<double> t, amp, kin;         // samples
   std::vector<std::string> terms;          // the terms' names, as term_power lists them
   std::vector<double> work;                // each term's power integrated over the run [J/m]
+  std::vector<std::array<double, kRegions>> work_by_region;  // the same over each region (`regions`)
   Energy e_start, e_end;
   double e_removed = 0.;                   // energy of particles removed ([checks] escape = "remove")
   double t_end = 0., ct = 0., ct_power = 0.;  // CT [s], of which the terms' power tallies
@@ -164,22 +174,40 @@ Run run_tank(const scene::Scene& c, double amplitude, double end, double sample_
     r.amp.push_back(fit.amplitude(S.particles()));
     r.kin.push_back(energy(S.particles(), S.eos(), S.gravity()).kinetic);
   };
-  // The terms' powers, integrated by the trapezoid rule between calls.
-  const auto& w0 = S.term_power();
+  // The terms' powers, integrated by the trapezoid rule between calls, in
+  // total and by region of the tank (each particle's, where it is now).
+  std::vector<std::uint8_t> region;
+  const double support = 2. * c.h(), wavenumber = fit.k();
+  auto regions = [&] {
+    const Particles& Q = S.particles();
+    const double A = fit.amplitude(Q);
+    region.resize(Q.size());
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+      const double x = Q.x[i], y = Q.y[i];
+      region[i] = x < support || x > kLength - support                  ? kSideWalls
+                  : y > kDepth + A * std::cos(wavenumber * x) - support ? kSurface
+                  : y < support                                          ? kBed
+                                                                         : kBulk;
+    }
+    return region.data();
+  };
+  const auto& w0 = S.term_power(regions());
   for (const TermPower& w : w0) {
     r.terms.emplace_back(w.name);
     r.work.push_back(0.);
+    r.work_by_region.push_back({});
   }
-  std::vector<double> last(w0.size());
-  for (std::size_t k = 0; k < w0.size(); ++k) last[k] = w0[k].watts_per_m;
+  std::vector<TermPower> last(w0.begin(), w0.end());
   double t_last = S.time();
   auto integrate = [&] {
     const auto tick = std::chrono::steady_clock::now();
-    const auto& w = S.term_power();
+    const auto& w = S.term_power(regions());
     const double dt = S.time() - t_last;
     for (std::size_t k = 0; k < w.size(); ++k) {
-      r.work[k] += 0.5 * dt * (last[k] + w[k].watts_per_m);
-      last[k] = w[k].watts_per_m;
+      r.work[k] += 0.5 * dt * (last[k].watts_per_m + w[k].watts_per_m);
+      for (int g = 0; g < kRegions; ++g)
+        r.work_by_region[k][g] += 0.5 * dt * (last[k].by_region[g] + w[k].by_region[g]);
+      last[k] = w[k];
     }
     t_last = S.time();
     r.ct_power += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
@@ -309,8 +337,12 @@ void print_budget(const char* what, const Run& r, double e_wave) {
   std::printf("  energy budget of the %s run over %.4f s [J/m] (fraction of the wave's energy %.4f J/m):\n", what,
               r.t_end, e_wave);
   double pair_work = 0., gravity_work = 0., exchange = 0.;
+  std::printf("    %-22s %12s  %10s   by region: side walls / surface / bed / bulk (within 2h of each; the walls first)\n",
+              "", "[J/m]", "");
   for (std::size_t k = 0; k < r.terms.size(); ++k) {
-    std::printf("    %-22s %+12.5e  (%+.3e)\n", r.terms[k].c_str(), r.work[k], r.work[k] / e_wave);
+    const auto& g = r.work_by_region[k];
+    std::printf("    %-22s %+12.5e  (%+.3e)   %+.3e / %+.3e / %+.3e / %+.3e\n", r.terms[k].c_str(), r.work[k],
+                r.work[k] / e_wave, g[kSideWalls], g[kSurface], g[kBed], g[kBulk]);
     if (r.terms[k] == "gravity") gravity_work += r.work[k];
     else pair_work += r.work[k];
     if (r.terms[k] == "continuity" || r.terms[k] == "pressure") exchange += r.work[k];

@@ -262,3 +262,32 @@ INSTANTIATE_TEST_SUITE_P(Boundaries, TermPowerBudget,
                            return std::string(scene::to_string(p.param.boundary)) +
                                   (p.param.reconstruction ? "_reconstructed" : "");
                          });
+
+// Split by region (here by particle index, four ways), each term's power is
+// the sum of its regions', and a region holds what its particles do alone.
+TEST(TermPower, RegionsSplitThePowers) {
+  auto s = bare();
+  s.physics.viscosity = true;
+  s.physics.density_diffusion = true;
+  s.sph.front = scene::Front::riemann;
+  s.sph.riemann_continuity = true;
+  const int ny = 24;
+  Solver S(s, patch(24, ny, 0., 2e3, 9u), periodic(ny));
+  const std::size_t n = S.particles().size();
+  std::vector<std::uint8_t> region(n), only(n);
+  for (std::size_t i = 0; i < n; ++i) region[i] = static_cast<std::uint8_t>(i % TermPower::kRegions);
+  const std::vector<TermPower> split = S.term_power(region.data());
+  for (const TermPower& t : split) {
+    double sum = 0., scale = 0.;
+    for (const double w : t.by_region) sum += w, scale += std::abs(w);
+    EXPECT_NEAR(sum, t.watts_per_m, 1e-12 * scale) << t.name;
+  }
+  // region 2 alone: its particles in region 0, every other in region 1
+  for (std::size_t i = 0; i < n; ++i) only[i] = region[i] == 2 ? 0 : 1;
+  const std::vector<TermPower> alone = S.term_power(only.data());
+  ASSERT_EQ(alone.size(), split.size());
+  for (std::size_t k = 0; k < split.size(); ++k) {
+    EXPECT_NEAR(alone[k].by_region[0], split[k].by_region[2], 1e-12 * std::abs(split[k].watts_per_m))
+        << split[k].name;
+  }
+}

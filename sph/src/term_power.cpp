@@ -16,7 +16,7 @@
 
 namespace impact::sph {
 
-const std::vector<TermPower>& Solver::term_power() {
+const std::vector<TermPower>& Solver::term_power(const std::uint8_t* region) {
   const std::size_t n = P_.size();
   const auto ni = static_cast<std::ptrdiff_t>(n);
   term_powers_.clear();
@@ -40,19 +40,32 @@ const std::vector<TermPower>& Solver::term_power() {
     } else {
       pass(SharedWall{});
     }
-    Real w = 0.;
-#pragma omp parallel for schedule(static) reduction(+ : w) num_threads(threads_)
+    TermPower t{nullptr, 0., {}};
+    Real r0 = 0., r1 = 0., r2 = 0., r3 = 0.;
+    static_assert(TermPower::kRegions == 4);
+#pragma omp parallel for schedule(static) reduction(+ : r0, r1, r2, r3) num_threads(threads_)
     for (std::ptrdiff_t i = 0; i < ni; ++i) {
       if (P_.kind[i] != Kind::fluid) continue;
       const Rate& r = term_rates_[static_cast<std::size_t>(i)];
       const Real rho = P_.rho[i];
       // the EOS pressure: the derivative of the elastic energy energy() counts
-      w += P_.mass[i] * (P_.u[i] * r.ax + P_.v[i] * r.ay + eos_.pressure(rho) / rho * r.dlr);
+      const Real w = P_.mass[i] * (P_.u[i] * r.ax + P_.v[i] * r.ay + eos_.pressure(rho) / rho * r.dlr);
+      switch (region ? region[i] : 0) {
+        case 0: r0 += w; break;
+        case 1: r1 += w; break;
+        case 2: r2 += w; break;
+        default: r3 += w; break;
+      }
     }
-    return w;
+    t.watts_per_m = r0 + r1 + r2 + r3;
+    if (region) t.by_region = {r0, r1, r2, r3};
+    return t;
   };
   auto add = [&](const char* name, bool on, const auto& term) {
-    if (on) term_powers_.push_back({name, power_of(term)});
+    if (!on) return;
+    TermPower t = power_of(term);
+    t.name = name;
+    term_powers_.push_back(t);
   };
 
   // The terms of the solver's pass, switched on as the constructor's mask
@@ -70,11 +83,21 @@ const std::vector<TermPower>& Solver::term_power() {
   add("Lennard-Jones", scene_.physics.lennard_jones, lennard_jones_);
 
   if (g_ != 0.) {  // rates() adds -g to the fluid's ay
-    Real mv = 0.;
-#pragma omp parallel for schedule(static) reduction(+ : mv) num_threads(threads_)
-    for (std::ptrdiff_t i = 0; i < ni; ++i)
-      if (P_.kind[i] == Kind::fluid) mv += P_.mass[i] * P_.v[i];
-    term_powers_.push_back({"gravity", -g_ * mv});
+    Real m0 = 0., m1 = 0., m2 = 0., m3 = 0.;
+#pragma omp parallel for schedule(static) reduction(+ : m0, m1, m2, m3) num_threads(threads_)
+    for (std::ptrdiff_t i = 0; i < ni; ++i) {
+      if (P_.kind[i] != Kind::fluid) continue;
+      const Real mv = P_.mass[i] * P_.v[i];
+      switch (region ? region[i] : 0) {
+        case 0: m0 += mv; break;
+        case 1: m1 += mv; break;
+        case 2: m2 += mv; break;
+        default: m3 += mv; break;
+      }
+    }
+    TermPower t{"gravity", -g_ * (m0 + m1 + m2 + m3), {}};
+    if (region) t.by_region = {-g_ * m0, -g_ * m1, -g_ * m2, -g_ * m3};
+    term_powers_.push_back(t);
   }
   return term_powers_;
 }

@@ -48,8 +48,10 @@ struct SolverOptions {
 
 /// \brief The power of one physics term on the fluid (Solver::term_power).
 struct TermPower {
+  static constexpr int kRegions = 4;  ///< at most this many regions of the fluid
   const char* name;   ///< the term, e.g. "pressure"
   Real watts_per_m;   ///< [W/m]
+  std::array<Real, kRegions> by_region{};  ///< the same over each region's particles, where asked for [W/m]
 };
 
 /// \brief The SPH solver.
@@ -112,7 +114,10 @@ class Solver {
   ///        gravity's, d(E_kin + E_pot + E_elastic)/dt. No allocation after
   ///        the first call; step() never calls it. The view is valid
   ///        until the next call.
-  const std::vector<TermPower>& term_power();
+  ///        With `region` (one entry per particle, below
+  ///        TermPower::kRegions, for the fluid's), each power is also split
+  ///        by region.
+  const std::vector<TermPower>& term_power(const std::uint8_t* region = nullptr);
 
  private:
   using PairPass = std::uint64_t (Solver::*)(Rates&);
