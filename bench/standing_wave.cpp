@@ -180,7 +180,7 @@ Run run_tank(const scene::Scene& c, double amplitude, double end, double sample_
   const double support = 2. * c.h(), wavenumber = fit.k();
   auto regions = [&] {
     const Particles& Q = S.particles();
-    const double A = fit.amplitude(Q);
+    const double A = r.amp.empty() ? fit.amplitude(Q) : r.amp.back();  // the last sample's (200 a period)
     region.resize(Q.size());
     for (std::size_t i = 0; i < Q.size(); ++i) {
       const double x = Q.x[i], y = Q.y[i];
