@@ -238,3 +238,22 @@ TEST(Scene, ExperimentOfADamBreak) {
   EXPECT_EQ(lo.probes.heights, (std::vector<double>{0.003, 0.015, 0.03, 0.08}));
   EXPECT_STREQ(impact::scene::to_string(ExperimentName::martin_moyce), "martin-moyce");
 }
+
+// A scene built in code is held to the same combination as a file: the
+// reconstruction without a Riemann term selects nothing (and the solver has
+// no pair pass for it).
+TEST(Scene, ReconstructionNeedsARiemannTerm) {
+  auto s = impact::scene::parse(kMinimal, "code.toml");
+  s.sph.riemann_reconstruction = true;
+  s.sph.front = impact::scene::Front::none;
+  s.sph.riemann_continuity = false;
+  try {
+    impact::scene::validate(s);
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("[sph] riemann_reconstruction: selects nothing"), std::string::npos)
+        << e.what();
+  }
+  s.sph.riemann_continuity = true;
+  EXPECT_NO_THROW(impact::scene::validate(s));
+}

@@ -157,6 +157,11 @@ void validate(const Scene& s) {
   check_range(w("sph", "cfl"), s.sph.cfl, 0., 2.);  // above 1 only for the stability study to map
   check_range(w("sph", "lj_D"), s.sph.lj_D, 0., 1e6, false);
   check_range(w("sph", "riemann_eta"), s.sph.riemann_eta, 0., 1e3, false);
+  // the solver makes no pair pass for it (a scene built in code is checked here too)
+  if (s.sph.riemann_reconstruction && s.sph.front != Front::riemann && !s.sph.riemann_continuity) {
+    throw SceneError(w("sph", "riemann_reconstruction") +
+                     ": selects nothing without front = \"riemann\" or riemann_continuity = true");
+  }
   if (s.sph.lj_p1 <= s.sph.lj_p2 || s.sph.lj_p2 < 1 || s.sph.lj_p1 > 24) {
     throw SceneError(w("sph", "lj_p1") + " = " + std::to_string(s.sph.lj_p1) + ", lj_p2 = " +
                      std::to_string(s.sph.lj_p2) + ": need 1 <= lj_p2 < lj_p1 <= 24");
@@ -308,9 +313,7 @@ Scene parse(const std::string& text, const std::string& source, const std::strin
     r.choice("boundary", s.sph.boundary, {Boundary::paper, Boundary::adami, Boundary::riemann});
     r.get("riemann_continuity", s.sph.riemann_continuity);
     r.choice("front", s.sph.front, {Front::none, Front::riemann});
-    if (r.get("riemann_reconstruction", s.sph.riemann_reconstruction) && s.sph.riemann_reconstruction &&
-        s.sph.front != Front::riemann && !s.sph.riemann_continuity)
-      r.fail("riemann_reconstruction", "selects nothing without front = \"riemann\" or riemann_continuity = true");
+    r.get("riemann_reconstruction", s.sph.riemann_reconstruction);
     r.choice("kernel", s.sph.kernel, {SmoothingKernel::cubic_spline, SmoothingKernel::wendland});
     if (r.choice("shifting_scope", s.sph.shifting_scope, {ShiftingScope::tension, ShiftingScope::all}) &&
         !s.physics.shifting)
