@@ -10,7 +10,10 @@
 /// kinetic and elastic energy and their powers cancel pair by pair, up to the
 /// wall's share and a second-order term of the V_b form of eq. (2a):
 /// m_a m_b F (v_ab . r_ab) (1/rho_b - 1/rho_a) (p_a/rho_a - p_b/rho_b) per pair.
+#include <algorithm>
+#include <array>
 #include <cstddef>
+#include <iterator>
 
 #include "impact/sph/solver.hpp"
 
@@ -21,6 +24,23 @@ const std::vector<TermPower>& Solver::term_power(const std::uint8_t* region) {
   const auto ni = static_cast<std::ptrdiff_t>(n);
   term_powers_.clear();
   term_r2min_.resize(n);
+
+  // sum_i f(i) over the fluid, by region (all in region 0 without `region`).
+  auto by_region = [&](const auto& f) {
+    Real sum[TermPower::kRegions] = {};
+#pragma omp parallel for schedule(static) reduction(+ : sum[:TermPower::kRegions]) num_threads(threads_)
+    for (std::ptrdiff_t i = 0; i < ni; ++i)
+      if (P_.kind[i] == Kind::fluid) sum[region ? std::min<int>(region[i], TermPower::kRegions - 1) : 0] += f(i);
+    std::array<Real, TermPower::kRegions> out{};
+    std::copy(std::begin(sum), std::end(sum), out.begin());
+    return out;
+  };
+  auto power = [&](const char* name, const std::array<Real, TermPower::kRegions>& split) {
+    TermPower t{name, 0., {}};
+    for (const Real w : split) t.watts_per_m += w;
+    if (region) t.by_region = split;
+    return t;
+  };
 
   // One pass with `term` alone (the pair list and pair sides of the current
   // state, as the solver's own pass sees them), then its power on the fluid.
@@ -40,32 +60,15 @@ const std::vector<TermPower>& Solver::term_power(const std::uint8_t* region) {
     } else {
       pass(SharedWall{});
     }
-    TermPower t{nullptr, 0., {}};
-    Real r0 = 0., r1 = 0., r2 = 0., r3 = 0.;
-    static_assert(TermPower::kRegions == 4);
-#pragma omp parallel for schedule(static) reduction(+ : r0, r1, r2, r3) num_threads(threads_)
-    for (std::ptrdiff_t i = 0; i < ni; ++i) {
-      if (P_.kind[i] != Kind::fluid) continue;
+    return by_region([&](std::ptrdiff_t i) {
       const Rate& r = term_rates_[static_cast<std::size_t>(i)];
       const Real rho = P_.rho[i];
       // the EOS pressure: the derivative of the elastic energy energy() counts
-      const Real w = P_.mass[i] * (P_.u[i] * r.ax + P_.v[i] * r.ay + eos_.pressure(rho) / rho * r.dlr);
-      switch (region ? region[i] : 0) {
-        case 0: r0 += w; break;
-        case 1: r1 += w; break;
-        case 2: r2 += w; break;
-        default: r3 += w; break;
-      }
-    }
-    t.watts_per_m = r0 + r1 + r2 + r3;
-    if (region) t.by_region = {r0, r1, r2, r3};
-    return t;
+      return P_.mass[i] * (P_.u[i] * r.ax + P_.v[i] * r.ay + eos_.pressure(rho) / rho * r.dlr);
+    });
   };
   auto add = [&](const char* name, bool on, const auto& term) {
-    if (!on) return;
-    TermPower t = power_of(term);
-    t.name = name;
-    term_powers_.push_back(t);
+    if (on) term_powers_.push_back(power(name, power_of(term)));
   };
 
   // The terms of the solver's pass, switched on as the constructor's mask
@@ -83,21 +86,9 @@ const std::vector<TermPower>& Solver::term_power(const std::uint8_t* region) {
   add("Lennard-Jones", scene_.physics.lennard_jones, lennard_jones_);
 
   if (g_ != 0.) {  // rates() adds -g to the fluid's ay
-    Real m0 = 0., m1 = 0., m2 = 0., m3 = 0.;
-#pragma omp parallel for schedule(static) reduction(+ : m0, m1, m2, m3) num_threads(threads_)
-    for (std::ptrdiff_t i = 0; i < ni; ++i) {
-      if (P_.kind[i] != Kind::fluid) continue;
-      const Real mv = P_.mass[i] * P_.v[i];
-      switch (region ? region[i] : 0) {
-        case 0: m0 += mv; break;
-        case 1: m1 += mv; break;
-        case 2: m2 += mv; break;
-        default: m3 += mv; break;
-      }
-    }
-    TermPower t{"gravity", -g_ * (m0 + m1 + m2 + m3), {}};
-    if (region) t.by_region = {-g_ * m0, -g_ * m1, -g_ * m2, -g_ * m3};
-    term_powers_.push_back(t);
+    auto mv = by_region([&](std::ptrdiff_t i) { return P_.mass[i] * P_.v[i]; });
+    for (Real& x : mv) x *= -g_;
+    term_powers_.push_back(power("gravity", mv));
   }
   return term_powers_;
 }

@@ -26,6 +26,18 @@ struct GradSum {
   Real px = 0., py = 0.;              ///< sum_b V_b (p_b - p_a) grad_a W_ab [Pa/m]
   Real ux = 0., uy = 0.;              ///< the same of u [1/s]
   Real vx = 0., vy = 0.;              ///< the same of v [1/s]
+
+  /// Adds V q: q one pair's nine products, in the fields' order.
+  void add(Real V, const Real (&q)[9]) noexcept {
+    mxx += V * q[0], mxy += V * q[1], myy += V * q[2];
+    px += V * q[3], py += V * q[4];
+    ux += V * q[5], uy += V * q[6];
+    vx += V * q[7], vy += V * q[8];
+  }
+  GradSum& operator+=(const GradSum& o) noexcept {
+    add(1., {o.mxx, o.mxy, o.myy, o.px, o.py, o.ux, o.uy, o.vx, o.vy});
+    return *this;
+  }
 };
 
 /// \brief A pair visitor (`PairList::for_each_pair`) of the gradient sums,
@@ -81,11 +93,7 @@ class GradientVisitor {
 
   void end(std::int32_t i, Acc& acc) const noexcept {
     flush(acc);
-    GradSum& o = out_[i];
-    o.mxx += acc.s.mxx, o.mxy += acc.s.mxy, o.myy += acc.s.myy;
-    o.px += acc.s.px, o.py += acc.s.py;
-    o.ux += acc.s.ux, o.uy += acc.s.uy;
-    o.vx += acc.s.vx, o.vy += acc.s.vy;
+    out_[i] += acc.s;
   }
 
   /// The gradients from the sums: zero where det M is below `min_det` (M is
@@ -137,16 +145,9 @@ class GradientVisitor {
     GradSum s = acc.s;
     const Real Va = static_cast<Real>(acc.a.vol);
     for (int k = 0; k < n; ++k) {
-      const Real Vb = acc.vol[k];
-      s.mxx += Vb * q[0][k], s.mxy += Vb * q[1][k], s.myy += Vb * q[2][k];
-      s.px += Vb * q[3][k], s.py += Vb * q[4][k];
-      s.ux += Vb * q[5][k], s.uy += Vb * q[6][k];
-      s.vx += Vb * q[7][k], s.vy += Vb * q[8][k];
-      GradSum& o = out_[acc.j[k]];
-      o.mxx += Va * q[0][k], o.mxy += Va * q[1][k], o.myy += Va * q[2][k];
-      o.px += Va * q[3][k], o.py += Va * q[4][k];
-      o.ux += Va * q[5][k], o.uy += Va * q[6][k];
-      o.vx += Va * q[7][k], o.vy += Va * q[8][k];
+      const Real qk[9] = {q[0][k], q[1][k], q[2][k], q[3][k], q[4][k], q[5][k], q[6][k], q[7][k], q[8][k]};
+      s.add(acc.vol[k], qk);
+      out_[acc.j[k]].add(Va, qk);
     }
     acc.s = s;
   }
