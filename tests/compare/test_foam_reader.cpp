@@ -363,9 +363,9 @@ TEST(FoamReaderRefuses, SeriesThatStopsShort) {
 TEST(FoamReaderRefuses, MissingFunctionObjectFile) {
   SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_serial("noforce");
-  fs::remove(d / "postProcessing/wallForce/0/force.dat");
+  fs::remove(d / "postProcessing/wallForce/0/surfaceFieldValue.dat");
   const std::string m = refusal(d);
   EXPECT_NE(m.find((d / "postProcessing/wallForce").string()), std::string::npos) << m;
-  EXPECT_NE(m.find("force.dat"), std::string::npos) << m;
+  EXPECT_NE(m.find("surfaceFieldValue.dat"), std::string::npos) << m;
   fs::remove_all(d);
 }

@@ -241,7 +241,7 @@ TEST(FoamInflowRefuses, GaugeSeriesThatStopsShort) {
 TEST(FoamInflowRefuses, ForceSeriesWithASampleMissing) {
   SKIP_WITHOUT_FOAM();
   const fs::path d = copy_of_run("gap");
-  const fs::path f = d / "postProcessing/wallForce/0/force.dat";
+  const fs::path f = d / "postProcessing/wallForce/0/surfaceFieldValue.dat";
   std::vector<std::string> lines;
   {
     std::ifstream in(f);

@@ -156,6 +156,25 @@ Rows one_column(const Case& c, const schema::FunctionObject& fo, const char* nam
       fo, [name](const Table& t) { return std::vector<std::size_t>{0, column(t, columns(t), name)}; }, c.dt);
 }
 
+/// wallForce: t and the gauge-pressure force on the wall per slab thickness.
+/// The integral of p over the wall face less pAmb times its area; a case
+/// written before that holds the forces function object's pressure force.
+Rows read_wall_force(const Case& c) {
+  const fs::path dir = c.pp / schema::wall_force.name;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (fs::exists(e.path() / schema::wall_force_forces.file)) return one_column(c, schema::wall_force_forces, "pressure_x");
+  Rows r = c.rows(
+      schema::wall_force,
+      [](const Table& t) {
+        const Columns cols = columns(t);
+        return std::vector<std::size_t>{0, column(t, cols, "areaIntegratep"), column(t, cols, "Area")};
+      },
+      c.dt);
+  for (auto& row : r) row = {row[0], row[1] - c.pAmb * row[2]};
+  return r;
+}
+
 /// pressureMinMax: t, the field's largest p and where (a parallel fieldMinMax has processor columns).
 Rows read_min_max(const Case& c) {
   return c.rows(
@@ -363,7 +382,7 @@ Record read_foam(const fs::path& case_dir) {
   const Rows probes = read_wall_probes(c, r);
   warnings(c, r);
   const Rows minmax = read_min_max(c);
-  const Rows force = one_column(c, schema::wall_force, "pressure_x");
+  const Rows force = read_wall_force(c);
   const Rows volume = one_column(c, schema::water_volume, "volIntegratealpha.water");
   // interFoam's water is incompressible: its mass is rho0 times the volume (no series)
   const Rows mass = c.inco ? Rows{} : one_column(c, schema::water_mass, "weightedVolIntegratealpha.water");

@@ -52,7 +52,10 @@ inline constexpr FunctionObject cell_probes{"cellProbes", "p"};  ///< probes of 
 inline constexpr FunctionObject pressure_min_max{"pressureMinMax", "fieldMinMax.dat"};  ///< field peak
 inline constexpr FunctionObject water_volume{"waterVolume", "volFieldValue.dat"};      ///< alpha integral
 inline constexpr FunctionObject water_mass{"waterMass", "volFieldValue.dat"};          ///< rho alpha integral
-inline constexpr FunctionObject wall_force{"wallForce", "force.dat"};                  ///< pressure force on the wall
+/// The pressure integrated over the wall face, and the face's area (surfaceFieldValue)
+inline constexpr FunctionObject wall_force{"wallForce", "surfaceFieldValue.dat"};
+/// The pressure force on the wall of cases written before wall_force (forces)
+inline constexpr FunctionObject wall_force_forces{"wallForce", "force.dat"};
 inline constexpr FunctionObject wall_column{"wallColumn", "alpha.water"};  ///< alpha.water in every wall cell
 /// alpha.water in every cell of the next column out (with wall_column: the
 /// run-up of the water at least two cells thick)
