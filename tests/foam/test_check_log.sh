@@ -67,12 +67,23 @@ expect no-end 'ST 3e-06 s: the log stops before the end time.*no "End"' --final
 expect words ""
 # A scan from a line on: the Courant violation at line 15 is behind it, and
 # the time reached comes in with --from.
-expect courant "" --from 16 1e-06
-out=$("$check" "$tmp/courant.log" "$tmp/caseSettings" --from 16 1e-06)
-[ "$out" = "29 2e-06" ] || { echo "scan from line 16: '$out', expected '29 2e-06'"; fail=1; }
+at16=$(head -n 15 "$tmp/courant.log" | wc -c)
+size=$(wc -c < "$tmp/courant.log")
+expect courant "" --from 16 1e-06 "$at16"
+out=$("$check" "$tmp/courant.log" "$tmp/caseSettings" --from 16 1e-06 "$at16")
+[ "$out" = "29 2e-06 $size" ] || { echo "scan from line 16: '$out', expected '29 2e-06 $size'"; fail=1; }
 # A last line still being written is not read
-{ step 1e-06 0.01 1.2e6 9.9e4 0.1; printf 'Courant Number mean: 0.001 max: 2'; } > "$tmp/partial.log"
+partial_tail='Courant Number mean: 0.001 max: 2'
+{ step 1e-06 0.01 1.2e6 9.9e4 0.1; printf '%s' "$partial_tail"; } > "$tmp/partial.log"
 expect partial ""
+# and the next scan starts at it: the line and the byte where it begins
+out=$("$check" "$tmp/partial.log" "$tmp/caseSettings")
+whole=$(($(wc -c < "$tmp/partial.log") - ${#partial_tail}))
+[ "$out" = "15 1e-06 $whole" ] || { echo "scan of a log being written: '$out', expected '15 1e-06 $whole'"; fail=1; }
+# once the line ends it is read: its Courant number is above the limit
+printf '\n' >> "$tmp/partial.log"
+out=$("$check" "$tmp/partial.log" "$tmp/caseSettings" --from 15 1e-06 "$whole")
+case "$out" in "partial.log:15: ST 1e-06 s: Courant number 2 above"*) ;; *) echo "the ended line: '$out'"; fail=1 ;; esac
 # Bad arguments
 "$check" "$tmp/none.log" "$tmp/caseSettings" > /dev/null 2>&1; [ $? -eq 2 ] || { echo "missing log: expected exit 2"; fail=1; }
 : > "$tmp/empty"
