@@ -111,11 +111,7 @@ Solver::Solver(const scene::Scene& s, Particles particles, SolverOptions opt)
   sides_.reserve(cap);
   r2min_.reserve(cap);
   fluid_.reserve(cap);
-  if (s.physics.shifting) {
-    shift_sums_.reserve(cap);
-    shift_block_count_.reserve(cap / kShiftBlock + 1);
-    shift_split_.assign(static_cast<std::size_t>(std::max(threads_, 1)) + 1, 0);
-  }
+  if (s.physics.shifting) shift_sums_.reserve(cap);
   if (s.sph.riemann_reconstruction) {
     grad_sums_.reserve(cap);
     grads_.reserve(cap);
@@ -131,10 +127,7 @@ void Solver::rebuild() {
   for (auto* a : {&rates_, &predicted_}) a->resize(n);
   sides_.resize(n);
   r2min_.assign(n, std::numeric_limits<Real>::infinity());
-  if (scene_.physics.shifting) {
-    shift_sums_.resize(n);
-    shift_block_count_.resize((n + kShiftBlock - 1) / kShiftBlock);
-  }
+  if (scene_.physics.shifting) shift_sums_.resize(n);
   if (scene_.sph.riemann_reconstruction) {
     grad_sums_.resize(n);
     grads_.resize(n);
@@ -345,64 +338,21 @@ void Solver::shift(Real dt) {
   // there, and the compression of the impact front is left as the scheme
   // makes it; [sph] shifting_scope = "all" moves every fluid particle.
   const auto shifted = [&](std::ptrdiff_t i) { return P_.kind[i] == Kind::fluid && !(tension_only && P_.p[i] >= 0.); };
-  // The shift of particle i from its sums, and its state at the new position.
-  const auto move = [&](std::ptrdiff_t i, bool near) {
-    Real dx, dy;
-    shifting_.shift(sums[i], near, dt, dx, dy);
-    // the density at the new position, to first order
-    const Real drho = dx * sums[i].rx + dy * sums[i].ry;
-    P_.log_rho[i] += std::log1p(drho / P_.rho[i]);
-    P_.x[i] += dx;
-    P_.y[i] = opt_.periodic.y ? opt_.periodic.wrap_once(P_.y[i] + dy) : P_.y[i] + dy;
-    refresh_particle(i);  // the others' state is as the corrector left it
-  };
   if (tension_only) {
     // The sums of the particles in tension, gathered from all their
     // neighbours at the step's end (the cell list still holds every particle
     // within 2h: none has moved past half the skin since it was built); no
-    // other particle's sums are formed. Each thread gathers and then moves
-    // a contiguous run of particles holding the same number in tension:
-    // balanced, and each particle's lines stay with the core that wrote its
-    // sums (a dynamic schedule balanced the gather but made the moves pull
-    // every line across: on 2 threads they took longer than on 1).
+    // other particle's sums are formed.
     const Real support = W_.support();
-    const auto nb = static_cast<std::ptrdiff_t>(shift_block_count_.size());
-#pragma omp parallel num_threads(threads_)
-    {
-#pragma omp for schedule(static)
-      for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        std::int32_t c = 0;
-        for (std::ptrdiff_t i = b * kShiftBlock; i < std::min(n, (b + 1) * kShiftBlock); ++i) c += shifted(i);
-        shift_block_count_[static_cast<std::size_t>(b)] = c;
-      }
-      const int T = omp_get_num_threads();
-#pragma omp single
-      {
-        std::int64_t total = 0;
-        for (const std::int32_t c : shift_block_count_) total += c;
-        std::int64_t seen = 0;
-        std::ptrdiff_t b = 0;
-        shift_split_[0] = 0;
-        for (int t = 1; t < T; ++t) {
-          while (b < nb && seen * T < total * t) seen += shift_block_count_[static_cast<std::size_t>(b++)];
-          shift_split_[static_cast<std::size_t>(t)] = std::min(n, b * kShiftBlock);
-        }
-        shift_split_[static_cast<std::size_t>(T)] = n;
-      }
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::ptrdiff_t i0 = shift_split_[t], i1 = shift_split_[t + 1];
-      for (std::ptrdiff_t i = i0; i < i1; ++i) {
-        if (!shifted(i)) continue;
-        ParticleShifting::Gatherer g(shifting_, W_, sides_.data(), sides_[static_cast<std::size_t>(i)]);
-        cells_.for_each_near(P_.x[i], P_.y[i], support, static_cast<std::int32_t>(i), P_.x, P_.y,
-                             [&](std::int32_t j, Real rx, Real ry, Real r2) {
-                               if (r2 != 0.) g.add(j, rx, ry, r2);
-                             });
-        shift_sums_[static_cast<std::size_t>(i)] = g.sum();
-      }
-#pragma omp barrier
-      for (std::ptrdiff_t i = i0; i < i1; ++i)
-        if (shifted(i)) move(i, shifting_.near_by_divr(sums[i]));
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (!shifted(i)) continue;
+      ParticleShifting::Gatherer g(shifting_, W_, sides_.data(), sides_[static_cast<std::size_t>(i)]);
+      cells_.for_each_near(P_.x[i], P_.y[i], support, static_cast<std::int32_t>(i), P_.x, P_.y,
+                           [&](std::int32_t j, Real rx, Real ry, Real r2) {
+                             if (r2 != 0.) g.add(j, rx, ry, r2);
+                           });
+      shift_sums_[static_cast<std::size_t>(i)] = g.sum();
     }
   } else {
     // The sums come from the corrector's rate pass (the predicted state).
@@ -410,9 +360,19 @@ void Solver::shift(Real dt) {
     std::fill(near_surface_.begin(), near_surface_.end(), std::uint8_t{0});
     pairs_list_.for_each_pair(P_.x.data(), P_.y.data(), threads_,
                               NearSurface(sums, P_.kind.data(), shifting_.surface_divr, near_surface_.data()));
+  }
 #pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      if (shifted(i)) move(i, near_surface_[static_cast<std::size_t>(i)] != 0);
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!shifted(i)) continue;
+    Real dx, dy;
+    const bool near = tension_only ? shifting_.near_by_divr(sums[i]) : near_surface_[static_cast<std::size_t>(i)] != 0;
+    shifting_.shift(sums[i], near, dt, dx, dy);
+    // the density at the new position, to first order
+    const Real drho = dx * sums[i].rx + dy * sums[i].ry;
+    P_.log_rho[i] += std::log1p(drho / P_.rho[i]);
+    P_.x[i] += dx;
+    P_.y[i] = opt_.periodic.y ? opt_.periodic.wrap_once(P_.y[i] + dy) : P_.y[i] + dy;
+    refresh_particle(i);  // the others' state is as the corrector left it
   }
   refresh_wall();  // the wall's state at the new positions
 }

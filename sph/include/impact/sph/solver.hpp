@@ -193,11 +193,6 @@ class Solver {
   std::vector<std::uint8_t> fluid_;  // 1 for fluid particles (pair-list filter)
   std::vector<Real> r2min_;          // squared distance to the nearest listed neighbour (checks)
   std::vector<ShiftSum> shift_sums_;  // [physics] shifting
-  // shifting_scope tension: the particles to shift in each block of
-  // kShiftBlock, and each thread's run of blocks (the same shifted count each)
-  static constexpr std::ptrdiff_t kShiftBlock = 256;
-  std::vector<std::int32_t> shift_block_count_;
-  std::vector<std::ptrdiff_t> shift_split_;
   std::vector<GradSum> grad_sums_;    // [sph] riemann_reconstruction: the gradients' sums
   std::vector<PairGrad> grads_;       // and the gradients
   bool shift_all_ = false;  // [sph] shifting_scope = "all": the sums ride on the corrector's pass
