@@ -100,20 +100,21 @@ std::size_t column(const Table& t, const Columns& c, std::string_view name) {
   return it->second;
 }
 
-/// One function object's file over all its start-time folders: postProcessing/
-/// FO/<start>/NAME, and NAME_<time> (stem_<time>.ext) where OpenFOAM found NAME
-/// already there; in time order.
-std::vector<std::pair<double, Table>> pieces(const fs::path& pp, const std::string& fo,
-                                             const std::string& name) {
-  const fs::path dir = pp / fo;
-  if (!fs::is_directory(dir)) throw ReadError(dir.string() + ": missing folder");
+namespace {
+
+/// A function object's file in one start-time folder of postProcessing/FO/:
+/// NAME, or NAME_<time> (stem_<time>.ext) where OpenFOAM found NAME already
+/// there.
+struct Piece {
+  double start, order;
+  fs::path file;
+};
+
+/// Every piece of file NAME in the start-time folders of dir (none: empty).
+std::vector<Piece> find_pieces(const fs::path& dir, const std::string& name) {
   const std::string stem = fs::path(name).stem().string(),
                     ext = fs::path(name).extension().string();
-  struct Found {
-    double start, order;
-    fs::path file;
-  };
-  std::vector<Found> found;
+  std::vector<Piece> found;
   for (const auto& d : fs::directory_iterator(dir)) {
     const auto start = number(d.path().filename().string());
     if (!d.is_directory() || !start) continue;
@@ -129,13 +130,29 @@ std::vector<std::pair<double, Table>> pieces(const fs::path& pp, const std::stri
       }
     }
   }
+  return found;
+}
+
+}  // namespace
+
+/// One function object's file over all its start-time folders, in time order.
+std::vector<std::pair<double, Table>> pieces(const fs::path& pp, const std::string& fo,
+                                             const std::string& name) {
+  const fs::path dir = pp / fo;
+  if (!fs::is_directory(dir)) throw ReadError(dir.string() + ": missing folder");
+  std::vector<Piece> found = find_pieces(dir, name);
   if (found.empty()) throw ReadError((dir / "<start time>" / name).string() + ": missing file");
-  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+  std::sort(found.begin(), found.end(), [](const Piece& a, const Piece& b) {
     return a.start != b.start ? a.start < b.start : a.order < b.order;
   });
   std::vector<std::pair<double, Table>> out;
-  for (const Found& f : found) out.emplace_back(f.start, read_table(f.file));
+  for (const Piece& f : found) out.emplace_back(f.start, read_table(f.file));
   return out;
+}
+
+bool has_file(const fs::path& pp, const std::string& fo, const std::string& name) {
+  const fs::path dir = pp / fo;
+  return fs::is_directory(dir) && !find_pieces(dir, name).empty();
 }
 
 /// The rows of a function object across restarts: pick(table) gives the word

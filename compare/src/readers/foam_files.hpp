@@ -56,6 +56,9 @@ std::size_t column(const Table& t, const Columns& c, std::string_view name);
 using Pick = std::function<std::vector<std::size_t>(const Table&)>;
 std::vector<std::vector<double>> series(const fs::path& pp, const std::string& fo, const std::string& name,
                                         const Pick& pick, double tol);
+/// Whether postProcessing/FO/ holds file NAME in any start-time folder (as
+/// series would read it).
+bool has_file(const fs::path& pp, const std::string& fo, const std::string& name);
 /// The series runs from the start to endTime without a missing sample:
 /// sample k lies within half an interval `every` of k every (the one a time
 /// rounds to), so the first is sample 0 or 1 and each next one the one

@@ -160,10 +160,8 @@ Rows one_column(const Case& c, const schema::FunctionObject& fo, const char* nam
 /// The integral of p over the wall face less pAmb times its area; a case
 /// written before that holds the forces function object's pressure force.
 Rows read_wall_force(const Case& c) {
-  const fs::path dir = c.pp / schema::wall_force.name;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (fs::exists(e.path() / schema::wall_force_forces.file)) return one_column(c, schema::wall_force_forces, "pressure_x");
+  if (has_file(c.pp, schema::wall_force_forces.name, schema::wall_force_forces.file))
+    return one_column(c, schema::wall_force_forces, "pressure_x");
   Rows r = c.rows(
       schema::wall_force,
       [](const Table& t) {
